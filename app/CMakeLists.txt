@@ -1,0 +1,12 @@
+find_package(CLI11 REQUIRED)
+
+# The command-line front end: one file per subcommand (cli_<name>.cpp), each
+# exporting add_<name>_command(CLI::App&), registered in main.cpp.
+add_executable(pronk
+  main.cpp
+  cli_info.cpp
+)
+target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pronk PRIVATE pronk_core CLI11::CLI11)
+target_compile_definitions(pronk PRIVATE PRONK_VERSION="${PROJECT_VERSION}"
+                                         PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")

@@ -1,0 +1,13 @@
+#pragma once
+// Registration of the pronk subcommands. Each add_*_command attaches a subcommand
+// whose callback runs the command and records its exit status with set_exit_status.
+#include <CLI/CLI.hpp>
+
+namespace pronk::app {
+
+void set_exit_status(int status);
+int exit_status();
+
+void add_info_command(CLI::App& app);
+
+}  // namespace pronk::app

@@ -1,0 +1,33 @@
+// pronk: discover and tune agile quadruped gaits. Each subcommand lives in its own
+// cli_<name>.cpp; this file only assembles them.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pronk: discover and tune agile gaits for the StarlETH quadruped"};
+  app.set_version_flag("--version", std::string("pronk ") + PRONK_VERSION);
+  app.require_subcommand(0, 1);
+
+  pronk::app::add_info_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors: message and usage on stderr, exit status 2 (design.md).
+    std::fprintf(stderr, "pronk: %s\n\n%s", e.what(), app.help().c_str());
+    return 2;
+  }
+  if (app.get_subcommands().empty()) {
+    std::fprintf(stderr, "%s", app.help().c_str());
+    return 2;
+  }
+  return pronk::app::exit_status();
+}

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+# pronk_bench: Google Benchmark programs (bench_*.cpp) plus developer tools that
+# print figures (tool_*.cpp, dispatched by name in main.cpp). Not run by CI.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(pronk_bench ${bench_sources})
+target_link_libraries(pronk_bench PRIVATE pronk_core benchmark::benchmark)
+target_compile_definitions(pronk_bench PRIVATE PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")
