@@ -7,6 +7,6 @@ add_executable(pronk
   cli_info.cpp
 )
 target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pronk PRIVATE pronk_core CLI11::CLI11)
+target_link_libraries(pronk PRIVATE pronk_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(pronk PRIVATE PRONK_VERSION="${PROJECT_VERSION}"
                                          PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")

@@ -7,6 +7,14 @@
 
 #include "commands.h"
 
+namespace pronk::app {
+namespace {
+int g_exit_status = 0;
+}
+void set_exit_status(int status) { g_exit_status = status; }
+int exit_status() { return g_exit_status; }
+}  // namespace pronk::app
+
 int main(int argc, char** argv) {
   CLI::App app{"pronk: discover and tune agile gaits for the StarlETH quadruped"};
   app.set_version_flag("--version", std::string("pronk ") + PRONK_VERSION);

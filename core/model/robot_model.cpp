@@ -1,0 +1,157 @@
+// Leg kinematics of the HAA-HFE-KFE leg: forward kinematics and Jacobians from the
+// URDF's joint frames, and the closed-form inverse kinematics of that topology.
+#include <algorithm>
+#include <cmath>
+
+#include "model/robot_model.h"
+
+namespace pronk::model {
+namespace {
+
+Eigen::Isometry3d joint_transform(const JointInfo& j, double q) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = j.origin;
+  t.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+  return t;
+}
+
+}  // namespace
+
+double RobotModel::total_mass() const {
+  double m = base_.mass_kg;
+  for (const auto& leg : legs_)
+    for (const auto& link : leg.links) m += link.mass_kg;
+  return m;
+}
+
+Vec3 RobotModel::com(const JointVector& q) const {
+  Vec3 weighted = base_.mass_kg * base_.com;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    auto frames = leg_frames(leg, q.segment<3>(3 * leg));
+    for (int k = 0; k < kJointsPerLeg; ++k)
+      weighted += legs_[leg].links[k].mass_kg * (frames[k] * legs_[leg].links[k].com);
+  }
+  return weighted / total_mass();
+}
+
+std::array<Eigen::Isometry3d, 4> RobotModel::leg_frames(int leg, const LegJoints& q) const {
+  const LegInfo& L = legs_[leg];
+  std::array<Eigen::Isometry3d, 4> f;
+  f[0] = joint_transform(L.joints[0], q[0]);
+  f[1] = f[0] * joint_transform(L.joints[1], q[1]);
+  f[2] = f[1] * joint_transform(L.joints[2], q[2]);
+  f[3] = f[2];
+  f[3].translation() = f[2] * L.foot_in_shank;
+  return f;
+}
+
+Vec3 RobotModel::foot_position(int leg, const LegJoints& q) const {
+  return leg_frames(leg, q)[3].translation();
+}
+
+Mat3 RobotModel::foot_jacobian(int leg, const LegJoints& q) const {
+  auto f = leg_frames(leg, q);
+  const Vec3 foot = f[3].translation();
+  Mat3 J;
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const Vec3 axis = f[k].linear() * legs_[leg].joints[k].axis;
+    J.col(k) = axis.cross(foot - f[k].translation());
+  }
+  return J;
+}
+
+LegJoints RobotModel::inverse_kinematics(int leg, const Vec3& foot_in_base, bool* reachable) const {
+  const LegInfo& L = legs_[leg];
+  const double l0 = L.segment_lengths_m[0], l1 = L.segment_lengths_m[1], l2 = L.segment_lengths_m[2];
+  const Vec3 p = foot_in_base - L.hip;
+  bool ok = true;
+
+  // HAA: the rest of the leg lies in the plane y = 0 of the hip link, so the HAA angle
+  // rotates that plane onto the foot: p_y = r sin(q0), p_z = -r cos(q0).
+  double r_yz = std::hypot(p.y(), p.z());
+  if (r_yz < 1e-9) {  // foot exactly on the HAA axis: any HAA angle; keep 0
+    r_yz = 1e-9;
+    ok = false;
+  }
+  const double q0 = std::atan2(p.y(), -p.z());
+
+  // Sagittal two-link problem from HFE, angles measured from the leg's -z axis:
+  // X = l1 sin(q1) + l2 sin(q1+q2) points backwards (-x), Z = l1 cos(q1) + l2 cos(q1+q2) down.
+  double X = -p.x();
+  double Z = r_yz - l0;
+  double r = std::hypot(X, Z);
+  const double r_max = l1 + l2, r_min = std::abs(l1 - l2);
+  if (r > r_max || r < r_min) {
+    ok = false;
+    const double target = std::clamp(r, r_min + 1e-12, r_max - 1e-12);
+    if (r < 1e-12) {
+      X = 0;
+      Z = target;
+    } else {
+      X *= target / r;
+      Z *= target / r;
+    }
+    r = target;
+  }
+  const double c2 = std::clamp((r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0);
+  const double q2 = L.knee_sign * std::acos(c2);
+  const double q1 = std::atan2(X, Z) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+  if (reachable) *reachable = ok;
+  return LegJoints(q0, q1, q2);
+}
+
+bool RobotModel::within_limits(int leg, const LegJoints& q) const {
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const auto& j = legs_[leg].joints[k];
+    if (q[k] < j.lower_rad || q[k] > j.upper_rad) return false;
+  }
+  return true;
+}
+
+LegJoints RobotModel::gravity_torques(int leg, const LegJoints& q, const Vec3& gravity_in_base) const {
+  auto f = leg_frames(leg, q);
+  LegJoints tau = LegJoints::Zero();
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const Vec3 axis = f[k].linear() * legs_[leg].joints[k].axis;
+    for (int j = k; j < kJointsPerLeg; ++j) {
+      const LinkInertia& link = legs_[leg].links[j];
+      const Vec3 com = f[j] * link.com;
+      // Generalised gravity force of link j on joint k is (axis x (c - p))^T m g;
+      // holding the leg needs its negative.
+      tau[k] -= axis.cross(com - f[k].translation()).dot(link.mass_kg * gravity_in_base);
+    }
+  }
+  return tau;
+}
+
+double RobotModel::max_reach(int leg) const {
+  return legs_[leg].segment_lengths_m[1] + legs_[leg].segment_lengths_m[2];
+}
+
+double RobotModel::min_reach(int leg) const {
+  return std::abs(legs_[leg].segment_lengths_m[1] - legs_[leg].segment_lengths_m[2]);
+}
+
+namespace {
+template <class F>
+JointVector per_joint(const RobotModel& m, F f) {
+  JointVector v;
+  for (int i = 0; i < kNumJoints; ++i) v[i] = f(m.joint(i));
+  return v;
+}
+}  // namespace
+
+JointVector RobotModel::lower_limits() const {
+  return per_joint(*this, [](const JointInfo& j) { return j.lower_rad; });
+}
+JointVector RobotModel::upper_limits() const {
+  return per_joint(*this, [](const JointInfo& j) { return j.upper_rad; });
+}
+JointVector RobotModel::effort_limits() const {
+  return per_joint(*this, [](const JointInfo& j) { return j.effort_nm; });
+}
+JointVector RobotModel::velocity_limits() const {
+  return per_joint(*this, [](const JointInfo& j) { return j.velocity_radps; });
+}
+
+}  // namespace pronk::model
