@@ -67,6 +67,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::array<bool, kNumJoints> limit_active{};
   std::vector<std::unique_ptr<btCollisionObject>> statics;
   // Link CoM in its URDF link frame; Bullet's link frames sit at the CoM.
   std::array<Vec3, kNumJoints> link_com{};
@@ -122,6 +123,21 @@ struct World::Impl {
     statics.push_back(std::move(obj));
   }
 
+  // A joint-limit constraint costs solver rows every step; it only takes part while its
+  // joint is within reach of a limit during the coming step (plus a margin).
+  void update_limits(const model::RobotModel& model, double dt) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      const double q = body->getJointPos(j), reach = std::abs(body->getJointVel(j)) * dt + 0.05;
+      const bool near = q < model.joint(j).lower_rad + reach || q > model.joint(j).upper_rad - reach;
+      if (near == limit_active[j]) continue;
+      if (near)
+        world->addMultiBodyConstraint(limits[j].get());
+      else
+        world->removeMultiBodyConstraint(limits[j].get());
+      limit_active[j] = near;
+    }
+  }
+
   void update_kinematics() {
     body->forwardKinematics(scratch_q, scratch_v);
     body->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
@@ -135,7 +151,10 @@ World::World(const model::RobotModel& model, const WorldSettings& settings)
                                                        &I.collision_config);
   I.world->setGravity(bt(settings.gravity));
   I.world->getSolverInfo().m_numIterations = settings.solver_iterations;
+  // Without split impulse, Bullet corrects joint-limit violations of multibodies;
+  // with it a knee driven past its limit stays there.
   I.world->getSolverInfo().m_splitImpulse = false;
+  I.world->getSolverInfo().m_leastSquaresResidualThreshold = 1e-10;
 
   const auto& base = model.base();
   I.base_com = base.com;
@@ -175,9 +194,8 @@ World::World(const model::RobotModel& model, const WorldSettings& settings)
   }
   for (int j = 0; j < kNumJoints; ++j) {
     const auto& info = model.joint(j);
-    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), j, info.lower_rad, info.upper_rad);
-    I.world->addMultiBodyConstraint(c.get());
-    I.limits.push_back(std::move(c));
+    I.limits.push_back(
+        std::make_unique<btMultiBodyJointLimitConstraint>(I.body.get(), j, info.lower_rad, info.upper_rad));
   }
   I.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity(),
                settings.ground_friction, settings.ground_restitution);
@@ -189,7 +207,8 @@ World::World(const model::RobotModel& model, const WorldSettings& settings)
 
 World::~World() {
   Impl& I = *impl_;
-  for (auto& c : I.limits) I.world->removeMultiBodyConstraint(c.get());
+  for (int j = 0; j < kNumJoints; ++j)
+    if (I.limit_active[j]) I.world->removeMultiBodyConstraint(I.limits[j].get());
   for (auto& c : I.colliders) I.world->removeCollisionObject(c.get());
   for (auto& s : I.statics) I.world->removeCollisionObject(s.get());
   I.world->removeMultiBody(I.body.get());
@@ -237,6 +256,7 @@ void World::set_base_push(const Vec3& force_world) { impl_->push = force_world; 
 
 void World::step() {
   Impl& I = *impl_;
+  I.update_limits(model_, settings_.time_step_s);
   I.body->clearForcesAndTorques();
   for (int j = 0; j < kNumJoints; ++j) I.body->addJointTorque(j, I.tau[j]);
   I.body->addBaseForce(bt(I.push));

@@ -23,7 +23,7 @@ struct WorldSettings {
   double ground_friction = 0.8;
   double ground_restitution = 0.0;
   Vec3 gravity{0.0, 0.0, -9.81};
-  int solver_iterations = 30;
+  int solver_iterations = 10;
 };
 
 // A static box on the ground (a step, an obstacle) or a plank with its own friction.
