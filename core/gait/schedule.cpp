@@ -1,0 +1,109 @@
+#include "gait/schedule.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace pronk::gait {
+
+int GaitState::legs_in_stance() const {
+  int n = 0;
+  for (const auto& l : legs) n += l.state == LegState::Stance;
+  return n;
+}
+
+LegSchedule leg_schedule(double clock_phase, double lag, double duty, double cycle_s, double time_s) {
+  LegSchedule s;
+  const double u = wrap01(clock_phase - lag);
+  s.cycle_phase = u;
+  s.stance_duration_s = duty * cycle_s;
+  s.swing_duration_s = (1.0 - duty) * cycle_s;
+  s.next_touchdown_s = time_s + (1.0 - u) * cycle_s;
+  if (u < duty) {
+    s.state = LegState::Stance;
+    s.phase = u / duty;
+    s.next_liftoff_s = time_s + (duty - u) * cycle_s;
+  } else {
+    s.state = LegState::Swing;
+    s.phase = (u - duty) / (1.0 - duty);
+    // Rounding can put u - duty a hair above 1 - duty.
+    if (s.phase >= 1.0) s.phase = std::nextafter(1.0, 0.0);
+    s.next_liftoff_s = s.next_touchdown_s + duty * cycle_s;
+  }
+  return s;
+}
+
+namespace {
+
+GaitState evaluate(const ApsParams& a, double fore_phase, double hind_phase, double t) {
+  GaitState g;
+  g.time_s = t;
+  g.fore_phase = wrap01(fore_phase);
+  g.hind_phase = wrap01(hind_phase);
+  g.legs[LF] = leg_schedule(fore_phase, 0.0, a.duty_fore, a.cycle_fore_s, t);
+  g.legs[RF] = leg_schedule(fore_phase, a.lag_fore, a.duty_fore, a.cycle_fore_s, t);
+  g.legs[LH] = leg_schedule(hind_phase, 0.0, a.duty_hind, a.cycle_hind_s, t);
+  g.legs[RH] = leg_schedule(hind_phase, a.lag_hind, a.duty_hind, a.cycle_hind_s, t);
+  return g;
+}
+
+void throw_if_invalid(const ApsParams& aps) {
+  const auto errors = aps.validate();
+  if (!errors.empty()) throw std::invalid_argument(param::join_messages(errors));
+}
+
+// LH's first touch-down is PL * D_f after LF's; in hind cycles that is PL * D_f / D_h.
+double pair_offset_in_hind_cycles(const ApsParams& a) { return a.lag_pair * a.cycle_fore_s / a.cycle_hind_s; }
+
+}  // namespace
+
+GaitState schedule_at(const ApsParams& a, double t) {
+  return evaluate(a, t / a.cycle_fore_s, t / a.cycle_hind_s - pair_offset_in_hind_cycles(a), t);
+}
+
+GaitClock::GaitClock(const ApsParams& aps) : aps_(aps) {
+  throw_if_invalid(aps);
+  reset();
+}
+
+void GaitClock::reset() {
+  time_s_ = 0.0;
+  fore_phase_ = 0.0;
+  fore_cycles_ = 0;
+  const double h = -pair_offset_in_hind_cycles(aps_);
+  hind_cycles_ = static_cast<std::int64_t>(std::floor(h));
+  hind_phase_ = wrap01(h);
+}
+
+namespace {
+// Adds `delta` cycles to a phase kept in [0, 1), counting completed cycles.
+void accumulate(double& phase, std::int64_t& cycles, double delta) {
+  double p = phase + delta;
+  const double whole = std::floor(p);
+  p -= whole;
+  if (p >= 1.0) {  // p a hair below the next integer
+    p = 0.0;
+    cycles += 1;
+  }
+  cycles += static_cast<std::int64_t>(whole);
+  phase = p;
+}
+}  // namespace
+
+void GaitClock::advance(double dt) {
+  if (!(dt >= 0.0) || !std::isfinite(dt)) throw std::invalid_argument("GaitClock::advance: dt must be >= 0 and finite");
+  time_s_ += dt;
+  accumulate(fore_phase_, fore_cycles_, dt / aps_.cycle_fore_s);
+  accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
+}
+
+void GaitClock::set_params(const ApsParams& aps) {
+  throw_if_invalid(aps);
+  // A later LH touch-down (larger PL) means the hind clock reads less now.
+  const double shift = (aps.lag_pair - aps_.lag_pair) * aps.cycle_fore_s / aps.cycle_hind_s;
+  aps_ = aps;
+  if (shift != 0.0) accumulate(hind_phase_, hind_cycles_, -shift);
+}
+
+GaitState GaitClock::state() const { return evaluate(aps_, fore_phase_, hind_phase_, time_s_); }
+
+}  // namespace pronk::gait
