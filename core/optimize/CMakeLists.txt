@@ -1,0 +1,14 @@
+# pronk_optimize: CMA-ES and (later) the parameter space, cost terms, roll-outs and the
+# parallel evaluator. Each part appends its sources with its own target_sources() block
+# and its dependencies with target_link_libraries().
+add_library(pronk_optimize STATIC)
+target_include_directories(pronk_optimize PUBLIC ${PROJECT_SOURCE_DIR}/core)
+
+# CMA-ES (ask/tell, bounds, restarts, checkpoints) and its test functions.
+target_sources(pronk_optimize PRIVATE
+  random.cpp
+  cmaes.cpp
+  cmaes_state.cpp
+  test_functions.cpp
+)
+target_link_libraries(pronk_optimize PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
