@@ -1,0 +1,188 @@
+#include "motion/motion_generator.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "motion/com_target.h"
+#include "motion/foot_placement.h"
+#include "motion/swing_trajectory.h"
+
+namespace pronk::motion {
+
+namespace {
+
+void throw_if_invalid(const MotionParams& p) {
+  const auto errors = p.validate();
+  if (!errors.empty()) throw std::invalid_argument(param::join_messages(errors));
+}
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2.0 * std::numbers::pi);
+  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+}
+
+Eigen::Matrix3d yaw_matrix(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
+
+}  // namespace
+
+double heading_of(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q * Vec3::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+MotionGenerator::MotionGenerator(const gait::ApsParams& gait, const MotionParams& motion, const LegGeometry& geometry)
+    : clock_(gait), params_(motion), geometry_(geometry) {
+  throw_if_invalid(motion);
+  hip_heights_ = HipHeights(params_);
+  swing_height_ = SwingHeightCurve(params_.swing_apex_m, params_.swing_apex_phase);
+}
+
+void MotionGenerator::reset() { started_ = false; }
+
+void MotionGenerator::set_gait(const gait::ApsParams& gait) { clock_.set_params(gait); }
+
+void MotionGenerator::set_motion(const MotionParams& motion) {
+  throw_if_invalid(motion);
+  params_ = motion;
+  hip_heights_ = HipHeights(params_);
+  swing_height_ = SwingHeightCurve(params_.swing_apex_m, params_.swing_apex_phase);
+}
+
+void MotionGenerator::start(const MeasuredState& s) {
+  clock_.reset();
+  heading_ = heading_of(s.base_orientation);
+  const gait::GaitState g = clock_.state();
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    LegMemory& m = legs_[leg];
+    m.state = g.legs[leg].state;
+    m.contact = s.foot_contact[leg];
+    m.liftoff = m.foothold = s.foot_position[leg];
+    m.swing_start_phase = m.state == gait::LegState::Swing ? g.legs[leg].phase : 0.0;
+  }
+  started_ = true;
+}
+
+const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, const Command& c) {
+  if (!started_) {
+    start(s);
+  } else {
+    clock_.advance(dt);
+    heading_ = wrap_angle(heading_ + c.yaw_rate_radps * dt);
+  }
+  const gait::GaitState g = clock_.state();
+  plan_.time_s = g.time_s;
+  plan_.gait = g;
+
+  // What changed since the last tick: a lift-off records where the foot left the ground; a
+  // touch-down (planned, or measured later in a planned stance) records the foothold.
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    const gait::LegSchedule& ls = g.legs[leg];
+    LegMemory& m = legs_[leg];
+    if (ls.state == gait::LegState::Swing && m.state == gait::LegState::Stance) {
+      m.liftoff = s.foot_position[leg];
+      m.swing_start_phase = ls.phase;
+    } else if (ls.state == gait::LegState::Stance && m.state == gait::LegState::Swing) {
+      // Without contact yet (a late touch-down) hold the target the swing aimed at; the
+      // measured foothold replaces it when the contact comes.
+      m.foothold = s.foot_contact[leg] ? s.foot_position[leg] : plan_.legs[leg].touchdown_target;
+    } else if (ls.state == gait::LegState::Stance && s.foot_contact[leg] && !m.contact) {
+      m.foothold = s.foot_position[leg];
+    }
+    m.state = ls.state;
+    m.contact = s.foot_contact[leg];
+  }
+
+  const double measured_heading = heading_of(s.base_orientation);
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) plan_leg(leg, s, c, measured_heading);
+
+  // The ground under the robot: the feet's last footholds (a swing leg's is where it lifted
+  // off), down by the foot radius.
+  double ground = 0.0;
+  for (int leg = 0; leg < gait::kNumLegs; ++leg)
+    ground += legs_[leg].state == gait::LegState::Stance ? legs_[leg].foothold.z() : legs_[leg].liftoff.z();
+  ground = ground / gait::kNumLegs - geometry_.foot_radius_m;
+
+  const auto& aps = clock_.params();
+  const BodyHeightPitch h = hip_heights_.at(g.fore_phase, g.hind_phase, 1.0 / aps.cycle_fore_s,
+                                            1.0 / aps.cycle_hind_s, geometry_.hip_spacing_m());
+  std::array<Vec3, gait::kNumLegs> feet;
+  std::array<double, gait::kNumLegs> weights;
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    feet[leg] = plan_.legs[leg].foot_position;
+    weights[leg] = plan_.legs[leg].com_weight;
+  }
+  const Eigen::Vector2d com = com_target(feet, weights);
+
+  BodyPlan& b = plan_.body;
+  b.ground_z = ground;
+  b.hip_height_fore_m = h.hip_height_fore_m;
+  b.hip_height_hind_m = h.hip_height_hind_m;
+  b.heading_rad = heading_;
+  b.pitch_rad = h.pitch_rad;
+  b.position = {com.x(), com.y(), ground + h.height_m - geometry_.mean_hip_z_m()};
+  b.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(heading_, Vec3::UnitZ()) *
+                                     Eigen::AngleAxisd(h.pitch_rad, Vec3::UnitY()));
+  b.orientation.normalize();
+  // The command is in the robot's own heading frame: "forward" is where it faces.
+  const Vec3 v_cmd = yaw_matrix(measured_heading) * Vec3(c.forward_mps, c.lateral_mps, 0.0);
+  b.linear_velocity = {v_cmd.x(), v_cmd.y(), h.height_rate_mps};
+  b.angular_velocity = c.yaw_rate_radps * Vec3::UnitZ() + h.pitch_rate_radps * (yaw_matrix(heading_) * Vec3::UnitY());
+  return plan_;
+}
+
+void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c, double measured_heading) {
+  const gait::LegSchedule& ls = plan_.gait.legs[leg];
+  const LegMemory& m = legs_[leg];
+  LegPlan& lp = plan_.legs[leg];
+  lp.state = ls.state;
+  lp.phase = ls.phase;
+  lp.schedule = ls;
+  lp.liftoff_position = m.liftoff;
+  lp.com_weight = com_weight(ls.state, ls.phase, params_);
+  if (ls.state == gait::LegState::Stance) {
+    lp.foot_position = m.foothold;
+    lp.foot_velocity.setZero();
+    lp.touchdown_target = m.foothold;
+    lp.reach_limited = false;
+    return;
+  }
+
+  const Eigen::Matrix3d rot = s.base_orientation.toRotationMatrix();
+  const Vec3 r_hip = rot * geometry_.hip[leg];
+  const Vec3 v_hip = s.base_linear_velocity + s.base_angular_velocity.cross(r_hip);
+  const Eigen::Matrix3d yaw = yaw_matrix(measured_heading);
+  const Vec3 v_des = yaw * Vec3(c.forward_mps, c.lateral_mps, 0.0);
+  const Vec3 v_des_hip = v_des + Vec3(0.0, 0.0, c.yaw_rate_radps).cross(r_hip);
+
+  PlacementInput in;
+  in.hip = s.base_position + r_hip;
+  in.reach_centre = s.base_position + rot * geometry_.reach_centre[leg];
+  in.max_reach_m = geometry_.max_reach_m[leg];
+  in.velocity = 0.5 * (v_hip + s.base_linear_velocity).head<2>();
+  in.desired_velocity = 0.5 * (v_des_hip + v_des).head<2>();
+  in.desired_hip_velocity = v_des_hip.head<2>();
+  in.heading_rad = measured_heading;
+  in.ground_z = m.liftoff.z();   // the terrain is not perceived: assume it continues level
+  in.stance_duration_s = ls.stance_duration_s;
+  in.offset = {params_.foot_offset_x_m[leg], params_.foot_offset_y_m[leg]};
+  const Placement placement = place_foot(in, params_);
+
+  // The swing runs over what is left of it from where it began here (normally phase ~0;
+  // later after a reset mid-swing or a live parameter change).
+  const double remaining = 1.0 - m.swing_start_phase;
+  SwingInput sw;
+  sw.liftoff = m.liftoff;
+  sw.target = placement.target;
+  sw.target_velocity = {v_hip.x(), v_hip.y(), 0.0};   // the target rides along with the hip
+  sw.heading_rad = measured_heading;
+  sw.phase = remaining > 0.0 ? (ls.phase - m.swing_start_phase) / remaining : 1.0;
+  sw.phase_rate = remaining > 0.0 ? 1.0 / (ls.swing_duration_s * remaining) : 0.0;
+  const FootPoint foot = swing_foot(sw, params_, swing_height_);
+  lp.foot_position = foot.position;
+  lp.foot_velocity = foot.velocity;
+  lp.touchdown_target = placement.target;
+  lp.reach_limited = placement.reach_limited;
+}
+
+}  // namespace pronk::motion

@@ -1,0 +1,73 @@
+#pragma once
+// MotionGenerator: the motion generation of Section II-A, called once per control tick.
+// From the gait schedule, the measured state and the command it plans every foot (stance
+// legs hold their foothold; swing legs follow the swing path from their lift-off position
+// to the inverted-pendulum target) and the body (position from the CoM target and the hip
+// height curves, orientation from the commanded heading and the hip pitch, and their
+// rates). It remembers between ticks what one tick cannot know: the gait clock's phases,
+// each leg's lift-off position and foothold, and the integrated heading. Its whole state
+// is copyable (a copy continues exactly like the original), and gait and motion
+// parameters can be changed between ticks without a jump in the gait phase.
+#include "gait/aps.h"
+#include "gait/schedule.h"
+#include "motion/hip_heights.h"
+#include "motion/leg_geometry.h"
+#include "motion/motion_params.h"
+#include "motion/motion_plan.h"
+#include "motion/rbf.h"
+
+namespace pronk::motion {
+
+class MotionGenerator {
+ public:
+  // Throws std::invalid_argument listing every bad field if a parameter set is invalid.
+  MotionGenerator(const gait::ApsParams& gait, const MotionParams& motion, const LegGeometry& geometry);
+
+  // Starts the gait over: the next update() plans t = 0, when LF touches down.
+  void reset();
+
+  // Plans the tick at `dt` seconds after the previous update(). The first update after
+  // construction or reset() ignores dt and plans t = 0; it takes the heading, the
+  // footholds and lift-off positions from `state` (legs that start mid-swing begin their
+  // swing from where they are, at height zero).
+  const MotionPlan& update(double dt, const MeasuredState& state, const Command& command);
+
+  // Live parameter changes, effective from the next update(); see GaitClock::set_params
+  // for what happens to the phases. Throw std::invalid_argument and keep the old
+  // parameters if the new ones are invalid.
+  void set_gait(const gait::ApsParams& gait);
+  void set_motion(const MotionParams& motion);
+
+  const gait::ApsParams& gait() const { return clock_.params(); }
+  const MotionParams& motion() const { return params_; }
+  const LegGeometry& geometry() const { return geometry_; }
+  const gait::GaitClock& clock() const { return clock_; }
+  const MotionPlan& plan() const { return plan_; }   // of the last update()
+
+ private:
+  struct LegMemory {
+    gait::LegState state = gait::LegState::Stance;   // planned state at the last tick
+    bool contact = false;                             // measured contact at the last tick
+    Vec3 liftoff = Vec3::Zero();
+    Vec3 foothold = Vec3::Zero();
+    double swing_start_phase = 0.0;   // swing phase at which this swing began here
+  };
+
+  void start(const MeasuredState& state);
+  void plan_leg(int leg, const MeasuredState& state, const Command& command, double measured_heading);
+
+  gait::GaitClock clock_;
+  MotionParams params_;
+  LegGeometry geometry_;
+  HipHeights hip_heights_;
+  SwingHeightCurve swing_height_;
+  std::array<LegMemory, gait::kNumLegs> legs_{};
+  double heading_ = 0.0;
+  bool started_ = false;
+  MotionPlan plan_;
+};
+
+// Yaw of the body's x axis projected on the ground.
+double heading_of(const Eigen::Quaterniond& orientation);
+
+}  // namespace pronk::motion

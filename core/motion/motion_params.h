@@ -1,0 +1,107 @@
+#pragma once
+// Every tunable number of the motion generator, with starleth.md's defaults (ETH's 2013
+// controller, the paper's reference [1]). Names are the preset keys of the "motion"
+// section and, prefixed with "motion.", the ParamSpace names.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "param/scalar.h"
+
+namespace pronk::motion {
+
+inline constexpr int kMaxKnots = 32;
+
+struct MotionParams {
+  // Hip heights (HAA joints over the ground): an offset plus a periodic RBF curve over the
+  // pair's clock phase (fore: 0 = LF touch-down; hind: 0 = LH touch-down), N knots at
+  // phases k / N. Default: flat at starleth.md's 0.42 m torso height.
+  double hip_height_fore_m = 0.42;
+  double hip_height_hind_m = 0.42;
+  std::vector<double> hip_height_fore_knots = {0.0, 0.0, 0.0, 0.0};
+  std::vector<double> hip_height_hind_knots = {0.0, 0.0, 0.0, 0.0};
+
+  // Swing foot: height from the swing RBF curve through 0, apex, 0; horizontal blending
+  // from the lift-off position to the target: fore-aft reaches it at 60 % of the swing,
+  // lateral moves from 30 % to 80 %.
+  double swing_apex_m = 0.09;
+  double swing_apex_phase = 0.5;
+  double swing_fore_aft_end = 0.6;
+  double swing_lateral_start = 0.3;
+  double swing_lateral_end = 0.8;
+
+  // Inverted-pendulum foot placement: feedback k_fb (v_ref - v_des) sqrt(h / g),
+  // feed-forward gain * v_des T_stance / 2, both clamped to +-step_limit fore-aft and
+  // lateral; plus each leg's default offset from its hip (heading frame, order LF RF LH
+  // RH). The target is kept reach_margin inside the leg's reach from its HFE joint.
+  double placement_feedback_gain = 1.1;
+  double placement_feedforward_gain = 1.0;
+  double placement_step_limit_m = 0.25;
+  double placement_reach_margin_m = 0.02;
+  std::array<double, 4> foot_offset_x_m{};
+  std::array<double, 4> foot_offset_y_m{};
+
+  // CoM target = weighted mean of the feet: in stance a leg's weight falls linearly from
+  // 1 to w_min after stance phase phi_st0; in swing it rises from w_min to 1 after swing
+  // phase phi_sw0 (trot values 0.15 / 0.7 / 0.7).
+  double com_weight_min = 0.15;
+  double com_stance_phase0 = 0.7;
+  double com_swing_phase0 = 0.7;
+
+  bool operator==(const MotionParams&) const = default;
+
+  // Every scalar with its preset key ("swing_apex_m", "hip_height_fore_knots[2]") and
+  // valid range; see param/scalar.h. The knot vectors are visited at their current size.
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+  // Range errors, knot counts outside 1..kMaxKnots and cross-field conditions
+  // (swing_lateral_start < swing_lateral_end), with paths under `prefix`.
+  std::vector<param::FieldError> validate(std::string_view prefix = "motion.") const;
+
+ private:
+  template <class Self, class F>
+  static void visit_impl(Self& s, F& f) {
+    using param::Range;
+    const Range hip = param::with_typical(param::closed(0.05, 1.0), 0.3, 0.47);
+    const Range knot = param::with_typical(param::closed(-0.2, 0.2), -0.05, 0.05);
+    const Range unit_open_end = param::with_typical(param::closed_open(0.0, 1.0), 0.0, 0.95);
+    const Range offset = param::with_typical(param::closed(-0.3, 0.3), -0.1, 0.1);
+    f(std::string_view("hip_height_fore_m"), s.hip_height_fore_m, hip);
+    f(std::string_view("hip_height_hind_m"), s.hip_height_hind_m, hip);
+    indexed(f, "hip_height_fore_knots", s.hip_height_fore_knots, knot);
+    indexed(f, "hip_height_hind_knots", s.hip_height_hind_knots, knot);
+    f(std::string_view("swing_apex_m"), s.swing_apex_m, param::with_typical(param::closed(0.0, 0.3), 0.02, 0.15));
+    f(std::string_view("swing_apex_phase"), s.swing_apex_phase, param::with_typical(param::closed(0.1, 0.9), 0.3, 0.7));
+    f(std::string_view("swing_fore_aft_end"), s.swing_fore_aft_end, param::with_typical(param::open_closed(0.0, 1.0), 0.3, 1.0));
+    f(std::string_view("swing_lateral_start"), s.swing_lateral_start, param::with_typical(param::closed_open(0.0, 1.0), 0.0, 0.6));
+    f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
+    f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
+    f(std::string_view("placement_feedforward_gain"), s.placement_feedforward_gain, param::with_typical(param::closed(0.0, 3.0), 0.0, 2.0));
+    f(std::string_view("placement_step_limit_m"), s.placement_step_limit_m, param::with_typical(param::open_closed(0.0, 0.5), 0.1, 0.3));
+    f(std::string_view("placement_reach_margin_m"), s.placement_reach_margin_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.05));
+    indexed(f, "foot_offset_x_m", s.foot_offset_x_m, offset);
+    indexed(f, "foot_offset_y_m", s.foot_offset_y_m, offset);
+    f(std::string_view("com_weight_min"), s.com_weight_min, param::with_typical(param::open_closed(0.0, 1.0), 0.05, 0.5));
+    f(std::string_view("com_stance_phase0"), s.com_stance_phase0, unit_open_end);
+    f(std::string_view("com_swing_phase0"), s.com_swing_phase0, unit_open_end);
+  }
+
+  template <class F, class V>
+  static void indexed(F& f, const char* key, V& values, const param::Range& r) {
+    std::string name;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      name = std::string(key) + "[" + std::to_string(i) + "]";
+      f(std::string_view(name), values[i], r);
+    }
+  }
+};
+
+}  // namespace pronk::motion

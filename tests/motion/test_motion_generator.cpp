@@ -1,0 +1,277 @@
+// MotionGenerator: one plan per control tick from schedule, state and command; its memory
+// across ticks, live parameter changes, and a perfect-tracking playback of a trot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "gait/patterns.h"
+#include "model/robot_model.h"
+#include "motion/motion_generator.h"
+
+using namespace pronk;
+using namespace pronk::motion;
+using gait::LegState;
+
+namespace {
+
+const LegGeometry& geometry() {
+  static const LegGeometry g = LegGeometry::from_model(model::RobotModel::load_default());
+  return g;
+}
+
+// The robot standing still with its hips `height` over flat ground at z = 0, feet below the hips.
+MeasuredState standing(double height = 0.42) {
+  MeasuredState s;
+  s.base_position = {0.0, 0.0, height - geometry().mean_hip_z_m()};
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    s.foot_position[leg] = geometry().hip[leg] + s.base_position;
+    s.foot_position[leg].z() = geometry().foot_radius_m;
+    s.foot_contact[leg] = true;
+  }
+  return s;
+}
+
+// Perfect tracking: the robot is where the last plan wanted it, its velocity the finite
+// difference, its feet at the planned positions, and on the ground and in contact where
+// planned in stance.
+MeasuredState follow(const MotionPlan& plan, const MeasuredState& prev, double dt) {
+  MeasuredState s;
+  s.base_position = plan.body.position;
+  s.base_orientation = plan.body.orientation;
+  s.base_linear_velocity = (plan.body.position - prev.base_position) / dt;
+  s.base_angular_velocity = plan.body.angular_velocity;
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    s.foot_position[leg] = plan.legs[leg].foot_position;
+    s.foot_contact[leg] = plan.legs[leg].state == LegState::Stance;
+    if (s.foot_contact[leg]) s.foot_position[leg].z() = geometry().foot_radius_m;
+  }
+  return s;
+}
+
+gait::ApsParams pattern(const char* name) { return gait::find_pattern(name)->aps; }
+
+}  // namespace
+
+TEST(MotionParams, DefaultsValidAndEveryNameUnique) {
+  MotionParams p;
+  EXPECT_TRUE(p.validate().empty());
+  std::set<std::string> names;
+  int n = 0;
+  p.visit([&](std::string_view name, const double& v, const param::Range& r) {
+    names.insert(std::string(name));
+    ++n;
+    EXPECT_TRUE(r.contains(v)) << name;
+    EXPECT_TRUE(r.contains(r.typical_lower) && r.contains(r.typical_upper)) << name;
+  });
+  EXPECT_EQ(static_cast<int>(names.size()), n);
+  EXPECT_TRUE(names.count("hip_height_fore_knots[2]"));
+  EXPECT_TRUE(names.count("foot_offset_y_m[3]"));
+  EXPECT_TRUE(names.count("swing_apex_m"));
+}
+
+TEST(MotionParams, ReportsEachBadField) {
+  MotionParams p;
+  p.hip_height_hind_knots.clear();
+  p.swing_apex_m = -0.01;
+  p.hip_height_fore_knots[2] = 0.5;
+  p.swing_lateral_start = 0.8;
+  p.swing_lateral_end = 0.5;
+  const auto errors = p.validate();
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_EQ(errors[0].message, "motion.hip_height_hind_knots has 0 knots, expected 1 to 32");
+  EXPECT_EQ(errors[1].message, "motion.hip_height_fore_knots[2] is 0.5, expected a value in [-0.2, 0.2]");
+  EXPECT_EQ(errors[2].message, "motion.swing_apex_m is -0.01, expected a value in [0, 0.3]");
+  EXPECT_EQ(errors[3].path, "motion.swing_lateral_end");
+  EXPECT_THROW(MotionGenerator(gait::ApsParams{}, p, geometry()), std::invalid_argument);
+}
+
+TEST(LegGeometryFromModel, StarlethNumbers) {
+  const LegGeometry& g = geometry();
+  EXPECT_NEAR(g.hip_spacing_m(), 0.505, 1e-9);
+  EXPECT_NEAR(g.max_reach_m[0], 0.435, 1e-9);
+  EXPECT_NEAR(g.reach_centre[0].z(), -0.0685, 1e-9);
+  EXPECT_NEAR(g.foot_radius_m, 0.025, 1e-9);
+}
+
+TEST(MotionGenerator, FirstUpdatePlansTimeZeroFromTheState) {
+  MotionGenerator mg(pattern("trot"), MotionParams{}, geometry());
+  const MeasuredState s = standing();
+  const MotionPlan& plan = mg.update(123.0, s, {});
+  EXPECT_EQ(plan.time_s, 0.0);
+  EXPECT_EQ(plan.legs[gait::LF].state, LegState::Stance);
+  EXPECT_EQ(plan.legs[gait::LF].phase, 0.0);
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    EXPECT_NEAR((plan.legs[leg].foot_position - s.foot_position[leg]).norm(), 0.0, 1e-12) << leg;
+  }
+  EXPECT_NEAR(plan.body.ground_z, 0.0, 1e-12);
+  EXPECT_NEAR(plan.body.position.z(), 0.42, 1e-12);
+  EXPECT_NEAR(plan.body.pitch_rad, 0.0, 1e-12);
+  EXPECT_NEAR(plan.body.orientation.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
+}
+
+TEST(MotionGenerator, LegsStartingMidSwingLeaveFromWhereTheyAre) {
+  // In the flying trot RF is 29 % into its swing at t = 0.
+  MotionGenerator mg(pattern("flying_trot"), MotionParams{}, geometry());
+  const MeasuredState s = standing();
+  const MotionPlan& plan = mg.update(0.0, s, {});
+  ASSERT_EQ(plan.legs[gait::RF].state, LegState::Swing);
+  EXPECT_GT(plan.legs[gait::RF].phase, 0.2);
+  EXPECT_NEAR((plan.legs[gait::RF].foot_position - s.foot_position[gait::RF]).norm(), 0.0, 1e-12);
+}
+
+// Velocity tracking as the virtual model controller does it: the body moves at the
+// planned velocity, at the planned height and orientation; the feet are where planned.
+MeasuredState move_with(const MotionPlan& plan, const MeasuredState& prev, double dt) {
+  MeasuredState s = follow(plan, prev, dt);
+  s.base_linear_velocity = plan.body.linear_velocity;
+  s.base_position = prev.base_position + dt * plan.body.linear_velocity;
+  s.base_position.z() = plan.body.position.z();
+  return s;
+}
+
+TEST(MotionGenerator, TrotPlanKeepsPaceWithTheBody) {
+  const double dt = 0.0025, v_cmd = 0.3;
+  const MotionParams params;
+  MotionGenerator mg(pattern("trot"), params, geometry());
+  MeasuredState s = standing();
+  MotionPlan prev = mg.update(0.0, s, {v_cmd, 0.0, 0.0});
+  double max_step = 0.0, max_com_error = 0.0;
+  std::array<double, 4> apex{};
+  std::vector<double> swing_apexes;
+  int touchdowns = 0;
+  for (int k = 1; k <= 4000; ++k) {   // 10 s
+    s = move_with(prev, s, dt);
+    const MotionPlan plan = mg.update(dt, s, {v_cmd, 0.0, 0.0});
+    for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+      const auto& lp = plan.legs[leg];
+      const auto& pp = prev.legs[leg];
+      max_step = std::max(max_step, (lp.foot_position - pp.foot_position).norm());
+      if (lp.state == LegState::Stance && pp.state == LegState::Stance) {
+        ASSERT_EQ(lp.foot_position, pp.foot_position) << "a stance foot moved, leg " << leg << " tick " << k;
+      }
+      if (lp.state == LegState::Swing) {
+        const double lift = lp.foot_position.z() - lp.liftoff_position.z();
+        ASSERT_LE(lift, params.swing_apex_m + 1e-9);
+        apex[leg] = std::max(apex[leg], lift);
+      } else if (pp.state == LegState::Swing) {
+        swing_apexes.push_back(apex[leg]);
+        apex[leg] = 0.0;
+        // The foot lands where it was aimed: the feed-forward v T_stance / 2 = 6 cm ahead
+        // of its hip, and the feedback step is zero at the commanded speed.
+        const Vec3 hip = s.base_position + geometry().hip[leg];
+        EXPECT_NEAR(lp.foot_position.x() - hip.x(), v_cmd * 0.4 / 2, 2e-3) << "leg " << leg << " tick " << k;
+        EXPECT_NEAR(lp.foot_position.y() - hip.y(), 0.0, 1e-9);
+        ++touchdowns;
+      }
+    }
+    EXPECT_NEAR(plan.body.position.z(), 0.42, 1e-12);
+    if (k > 400) max_com_error = std::max(max_com_error, std::abs(plan.body.position.x() - s.base_position.x()));
+    prev = plan;
+  }
+  EXPECT_NEAR(s.base_position.x(), 10.0 * v_cmd, 1e-9);
+  EXPECT_GT(touchdowns, 40);
+  // Smooth: no planned foot moves more than 1 cm in a 2.5 ms tick (4 m/s).
+  EXPECT_LT(max_step, 0.01);
+  for (double a : swing_apexes) EXPECT_NEAR(a, params.swing_apex_m, 1e-3);
+  // The CoM target (the feet's weighted mean) moves along with the body.
+  EXPECT_LT(max_com_error, 0.05);
+  RecordProperty("max_foot_step_m", std::to_string(max_step));
+  RecordProperty("max_com_error_m", std::to_string(max_com_error));
+}
+
+TEST(MotionGenerator, CopiesContinueIdentically) {
+  const double dt = 0.0025;
+  MotionGenerator a(pattern("bound"), MotionParams{}, geometry());
+  MeasuredState s = standing();
+  MotionPlan plan = a.update(0.0, s, {0.2, 0.0, 0.1});
+  for (int k = 0; k < 600; ++k) {
+    s = follow(plan, s, dt);
+    plan = a.update(dt, s, {0.2, 0.0, 0.1});
+  }
+  MotionGenerator b = a;
+  MeasuredState sb = s;
+  MotionPlan pb = plan;
+  for (int k = 0; k < 600; ++k) {
+    s = follow(plan, s, dt);
+    sb = follow(pb, sb, dt);
+    plan = a.update(dt, s, {0.2, 0.0, 0.1});
+    pb = b.update(dt, sb, {0.2, 0.0, 0.1});
+    for (int leg = 0; leg < gait::kNumLegs; ++leg) ASSERT_EQ(plan.legs[leg].foot_position, pb.legs[leg].foot_position);
+    ASSERT_EQ(plan.body.position, pb.body.position);
+  }
+}
+
+TEST(MotionGenerator, LiveGaitChangeKeepsThePhase) {
+  const double dt = 0.0025;
+  MotionGenerator mg(pattern("trot"), MotionParams{}, geometry());
+  MeasuredState s = standing();
+  MotionPlan plan = mg.update(0.0, s, {});
+  for (int k = 0; k < 123; ++k) plan = mg.update(dt, s = follow(plan, s, dt), {});
+  const double before = plan.gait.fore_phase;
+  gait::ApsParams faster = mg.gait();
+  faster.cycle_fore_s = faster.cycle_hind_s = 0.6;
+  mg.set_gait(faster);
+  plan = mg.update(dt, s = follow(plan, s, dt), {});
+  EXPECT_NEAR(plan.gait.fore_phase, before + dt / 0.6, 1e-12);
+  gait::ApsParams bad = faster;
+  bad.lag_pair = 2.0;
+  EXPECT_THROW(mg.set_gait(bad), std::invalid_argument);
+  EXPECT_EQ(mg.gait(), faster);
+}
+
+TEST(MotionGenerator, LateTouchdownTakesTheMeasuredFoothold) {
+  const double dt = 0.0025;
+  MotionGenerator mg(pattern("trot"), MotionParams{}, geometry());
+  MeasuredState s = standing();
+  MotionPlan plan = mg.update(0.0, s, {});
+  // Run until RF (swing at t = 0) is planned in stance, without its contact.
+  int k = 0;
+  while (plan.legs[gait::RF].state == LegState::Swing) {
+    s = follow(plan, s, dt);
+    s.foot_contact[gait::RF] = false;
+    plan = mg.update(dt, s, {});
+    ASSERT_LT(++k, 1000);
+  }
+  const Vec3 planned = plan.legs[gait::RF].foot_position;
+  // Two ticks later the foot finds the ground 3 cm lower (a step down).
+  s = follow(plan, s, dt);
+  s.foot_contact[gait::RF] = false;
+  plan = mg.update(dt, s, {});
+  EXPECT_EQ(plan.legs[gait::RF].foot_position, planned);
+  s = follow(plan, s, dt);
+  s.foot_position[gait::RF].z() -= 0.03;
+  s.foot_contact[gait::RF] = true;
+  plan = mg.update(dt, s, {});
+  EXPECT_NEAR(plan.legs[gait::RF].foot_position.z(), planned.z() - 0.03, 1e-12);
+}
+
+TEST(MotionGenerator, YawRateTurnsTheHeading) {
+  const double dt = 0.0025;
+  MotionGenerator mg(pattern("trot"), MotionParams{}, geometry());
+  MeasuredState s = standing();
+  MotionPlan plan = mg.update(0.0, s, {0.0, 0.0, 0.5});
+  for (int k = 0; k < 400; ++k) plan = mg.update(dt, s = follow(plan, s, dt), {0.0, 0.0, 0.5});
+  EXPECT_NEAR(plan.body.heading_rad, 0.5, 1e-9);
+  EXPECT_NEAR(heading_of(plan.body.orientation), 0.5, 1e-9);
+  EXPECT_NEAR(plan.body.angular_velocity.z(), 0.5, 1e-12);
+}
+
+TEST(MotionGenerator, HipHeightCurvesPitchTheBody) {
+  // A bound whose hind hips dip at the hind touch-down: hind phase 0.
+  MotionParams p;
+  p.hip_height_hind_knots = {-0.03, 0.0, 0.0, 0.0, 0.0};
+  MotionGenerator mg(pattern("bound"), p, geometry());
+  MeasuredState s = standing();
+  MotionPlan plan = mg.update(0.0, s, {});
+  const double dt = 0.0025;
+  double min_pitch = 1.0;
+  for (int k = 0; k < 400; ++k) {
+    plan = mg.update(dt, s = follow(plan, s, dt), {});
+    min_pitch = std::min(min_pitch, plan.body.pitch_rad);
+    EXPECT_NEAR(plan.body.hip_height_fore_m, 0.42, 1e-12);
+  }
+  // Hind hips 3 cm low: the nose points up, pitch atan2(-0.03, 0.505).
+  EXPECT_NEAR(min_pitch, std::atan2(-0.03, 0.505), 1e-4);
+}
