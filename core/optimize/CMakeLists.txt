@@ -6,9 +6,8 @@ target_include_directories(pronk_optimize PUBLIC ${PROJECT_SOURCE_DIR}/core)
 
 # CMA-ES (ask/tell, bounds, restarts, checkpoints) and its test functions.
 target_sources(pronk_optimize PRIVATE
-  random.cpp
   cmaes.cpp
   cmaes_state.cpp
   test_functions.cpp
 )
-target_link_libraries(pronk_optimize PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(pronk_optimize PUBLIC pronk_random Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -21,7 +21,7 @@
 // between the sample and the box (the ranking and the update use the unclipped sample,
 // so the distribution is pushed back inside rather than piling up on the boundary).
 //
-// Determinism: all random numbers come from optimize::Random (own generator and normal
+// Determinism: all random numbers come from random::Random (own generator and normal
 // sampling), so a seed gives the same run wherever IEEE doubles and the C library's
 // sqrt/log/exp agree. save() stores the whole state (doubles as hex floats, RNG
 // included); restore() continues bit-identically to the uninterrupted run.
@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "optimize/random.h"
+#include "random/random.h"
 
 namespace pronk::optimize {
 
@@ -160,7 +160,7 @@ class Cmaes {
   std::deque<double> best_history_, median_history_;  // per generation of this run
 
   // Whole optimization.
-  Random rng_;
+  random::Random rng_;
   std::int64_t evaluations_ = 0;
   int generation_ = 0;
   int restarts_ = 0;

@@ -151,7 +151,7 @@ nlohmann::json Cmaes::save() const {
                   {"max_restarts", options_.max_restarts},
                   {"max_resamples", options_.max_resamples},
                   {"penalty_weight", hex_double(options_.penalty_weight)}};
-  const Random::State& r = rng_.state();
+  const random::Random::State& r = rng_.state();
   json words = json::array();
   for (auto w : r.words) words.push_back(hex_u64(w));
   json samples = json::array();
@@ -246,7 +246,7 @@ Cmaes Cmaes::restore(const nlohmann::json& j) {
   es.median_history_.assign(median_h.begin(), median_h.end());
 
   const json& jr = get("rng");
-  Random::State rs;
+  random::Random::State rs;
   const json& jw = field(jr, path("rng"), "words");
   if (!jw.is_array() || jw.size() != 4) bad(path("rng.words"), "must be an array of 4 hex strings");
   for (std::size_t i = 0; i < 4; ++i) rs.words[i] = read_u64(jw[i], path("rng.words[") + std::to_string(i) + "]");

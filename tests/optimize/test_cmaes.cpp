@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "optimize/cmaes.h"
-#include "optimize/random.h"
+#include "random/random.h"
 #include "optimize/test_functions.h"
 
 namespace {
@@ -194,7 +194,7 @@ TEST(Cmaes, ConvergedStepStopsOnTolX) {
 }
 
 TEST(Cmaes, PureNoiseStopsOnStagnation) {
-  Random noise(5);
+  pronk::random::Random noise(5);
   CmaesOptions o;
   o.max_evaluations = 200000;
   Cmaes es(unbounded(4, 0.0, 1.0), o);

@@ -8,7 +8,7 @@
 #include <array>
 #include <cstdint>
 
-namespace pronk::optimize {
+namespace pronk::random {
 
 class Random {
  public:
@@ -32,4 +32,4 @@ class Random {
   State state_;
 };
 
-}  // namespace pronk::optimize
+}  // namespace pronk::random

@@ -1,8 +1,8 @@
-#include "optimize/random.h"
+#include "random/random.h"
 
 #include <cmath>
 
-namespace pronk::optimize {
+namespace pronk::random {
 namespace {
 
 std::uint64_t splitmix64(std::uint64_t& x) {
@@ -54,4 +54,4 @@ double Random::normal() {
   return u * factor;
 }
 
-}  // namespace pronk::optimize
+}  // namespace pronk::random

@@ -1,13 +1,13 @@
-// optimize::Random: the numbers must not depend on the standard library, so the first
+// random::Random: the numbers must not depend on the standard library, so the first
 // outputs are checked against an independent implementation of splitmix64 + xoshiro256**
 // (a few lines of Python, run once), and the normal deviates against their moments.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "optimize/random.h"
+#include "random/random.h"
 
-using pronk::optimize::Random;
+using pronk::random::Random;
 
 TEST(Random, MatchesReferenceXoshiro256StarStar) {
   Random r(42);
