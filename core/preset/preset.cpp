@@ -1,0 +1,176 @@
+#include "preset/preset.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "preset/sections.h"
+
+namespace pronk::preset {
+
+namespace {
+
+std::string lines(const std::string& source, const std::vector<param::FieldError>& errors) {
+  std::string out;
+  for (const auto& e : errors) {
+    if (!out.empty()) out += "\n";
+    out += source + ": " + e.message;
+  }
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& source, std::string message, std::string path = {}) {
+  throw PresetError(source, {{std::move(path), std::move(message)}});
+}
+
+// nlohmann's messages start with "[json.exception.parse_error.101] "; the rest (line,
+// column, what was expected) is what a person needs.
+std::string without_exception_tag(const char* what) {
+  std::string s(what);
+  const auto close = s.find("] ");
+  return s.rfind("[json.exception.", 0) == 0 && close != std::string::npos ? s.substr(close + 2) : s;
+}
+
+void read_text_field(const Json& root, const char* key, std::string& out, std::vector<param::FieldError>& errors) {
+  const auto it = root.find(key);
+  if (it == root.end()) return;
+  if (it->is_string())
+    out = it->get<std::string>();
+  else
+    errors.push_back({key, std::string(key) + " is " + detail::describe_type(*it) + ", expected a string"});
+}
+
+Preset from_json(const Json& root, const std::string& source) {
+  if (!root.is_object()) fail(source, "the file is " + detail::describe_type(root) + ", expected a JSON object");
+  const auto schema = root.find("schema");
+  if (schema == root.end()) fail(source, "schema is missing, expected \"schema\": " + std::to_string(kSchemaVersion), "schema");
+  if (!schema->is_number() || schema->get<double>() != kSchemaVersion)
+    fail(source,
+         "schema is " + (schema->is_number() ? schema->dump() : detail::describe_type(*schema)) + ", expected " +
+             std::to_string(kSchemaVersion) + " (the only preset schema this pronk reads)",
+         "schema");
+
+  Preset p;
+  std::vector<param::FieldError> errors;
+  read_text_field(root, "name", p.name, errors);
+  read_text_field(root, "description", p.description, errors);
+  for (const Section& s : sections()) {
+    const auto it = root.find(s.key);
+    if (it != root.end())
+      s.read(*it, p, errors);
+    else if (s.required)
+      errors.push_back({s.key, std::string(s.key) + " is missing, expected the \"" + s.key + "\" section"});
+  }
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    bool known = it.key() == "schema" || it.key() == "name" || it.key() == "description";
+    for (const Section& s : sections()) known |= it.key() == s.key;
+    if (!known) errors.push_back({it.key(), it.key() + " is not a known field"});
+  }
+  for (auto& e : p.validate()) errors.push_back(std::move(e));
+  if (!errors.empty()) throw PresetError(source, std::move(errors));
+  return p;
+}
+
+}  // namespace
+
+std::vector<param::FieldError> Preset::validate() const {
+  auto errors = gait.validate("gait.");
+  for (auto& e : motion.validate("motion.")) errors.push_back(std::move(e));
+  return errors;
+}
+
+PresetError::PresetError(std::string source, std::vector<param::FieldError> errors)
+    : std::runtime_error(lines(source, errors)), source_(std::move(source)), errors_(std::move(errors)) {}
+
+Preset parse(std::string_view text, const std::string& source) {
+  Json root;
+  try {
+    root = Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& e) {
+    fail(source, "not valid JSON: " + without_exception_tag(e.what()));
+  }
+  return from_json(root, source);
+}
+
+Preset load(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(source, "is a directory, expected a preset file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(source, std::string("cannot be read: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) fail(source, "cannot be read");
+  return parse(text.str(), source);
+}
+
+namespace {
+// nlohmann's dump(2) puts every array element on its own line; presets are edited by
+// hand, so arrays of numbers stay on one line ("hip_height_fore_knots": [0.0, 0.01, ...]).
+void pretty(const Json& j, int indent, std::string& out) {
+  const std::string pad(indent + 2, ' ');
+  if (j.is_object() && !j.empty()) {
+    out += "{\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + Json(it.key()).dump() + ": ";
+      pretty(it.value(), indent + 2, out);
+    }
+    out += '\n';
+    out.append(static_cast<std::size_t>(indent), ' ');
+    out += '}';
+  } else if (j.is_array() && !j.empty()) {
+    out += "[";
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      if (i) out += ", ";
+      pretty(j[i], indent, out);
+    }
+    out += "]";
+  } else {
+    out += j.dump();
+  }
+}
+}  // namespace
+
+std::string to_json_text(const Preset& p) {
+  Json root = Json::object();
+  root["schema"] = kSchemaVersion;
+  if (!p.name.empty()) root["name"] = p.name;
+  if (!p.description.empty()) root["description"] = p.description;
+  for (const Section& s : sections()) root[s.key] = s.write(p);
+  std::string out;
+  pretty(root, 0, out);
+  return out + "\n";
+}
+
+void save(const Preset& p, const std::filesystem::path& path) {
+  const std::string source = path.string();
+  if (auto errors = p.validate(); !errors.empty()) throw PresetError(source, std::move(errors));
+  const std::string text = to_json_text(p);
+  // The temporary lives next to the target so that the rename stays on one file system.
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) fail(source, std::string("cannot be written: ") + std::strerror(errno));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
+                       ::fsync(::fileno(f)) == 0;
+  const int write_errno = errno;
+  std::error_code ec;
+  if (std::fclose(f) != 0 || !written) {
+    std::filesystem::remove(tmp, ec);
+    fail(source, std::string("cannot be written: ") + std::strerror(write_errno));
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(tmp, ec);
+    fail(source, "cannot be written: " + why);
+  }
+}
+
+}  // namespace pronk::preset

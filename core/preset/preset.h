@@ -1,0 +1,90 @@
+#pragma once
+// A preset: every tunable number of one gait in one value type, and its JSON file
+// (schema 1). Sections so far: "gait" (the APS parameters, required) and "motion"
+// (optional; each missing key keeps starleth.md's default). Later issues add control,
+// command, simulation and optimization sections to the same struct, file and loader
+// (see preset/sections.cpp: one entry per section).
+//
+// The file:
+//   {"schema": 1, "name": "trot", "description": "...",
+//    "gait": {"cycle_fore_s": 0.8, ..., "lag_hind": 0.5},
+//    "motion": {"hip_height_fore_m": 0.42, "hip_height_fore_knots": [0, 0, 0, 0], ...}}
+// Keys are the parameter names of the sections' visit(); a name "a.b" is a nested object,
+// "a[2]" an array element. Unknown keys are errors (a typo must not silently fall back to
+// a default).
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gait/aps.h"
+#include "motion/motion_params.h"
+#include "param/scalar.h"
+
+namespace pronk::preset {
+
+inline constexpr int kSchemaVersion = 1;
+
+struct Preset {
+  std::string name;          // optional: a short identifier ("trot")
+  std::string description;   // optional: one line for people
+  gait::ApsParams gait;
+  motion::MotionParams motion;
+
+  bool operator==(const Preset&) const = default;
+
+  // Every tunable scalar under its full name ("gait.duty_fore", "motion.swing_apex_m",
+  // "motion.hip_height_fore_knots[2]"), with its valid range: the list the GUI sliders and
+  // the optimizer's ParamSpace share. f(std::string_view name, double& value, const param::Range&).
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+  // Every range and consistency error of every section, with full paths.
+  std::vector<param::FieldError> validate() const;
+
+ private:
+  template <class Self, class F>
+  static void visit_impl(Self& s, F& f) {
+    auto under = [&f](const char* prefix) {
+      return [&f, prefix](std::string_view name, auto& v, const param::Range& r) {
+        const std::string full = std::string(prefix) + std::string(name);
+        f(std::string_view(full), v, r);
+      };
+    };
+    s.gait.visit(under("gait."));
+    s.motion.visit(under("motion."));
+  }
+};
+
+// Why a preset could not be read or written: the file (or other source) and every bad
+// field, each with its JSON path and what was expected. what() is one line per field,
+// "<source>: <message>".
+class PresetError : public std::runtime_error {
+ public:
+  PresetError(std::string source, std::vector<param::FieldError> errors);
+  const std::string& source() const { return source_; }
+  const std::vector<param::FieldError>& errors() const { return errors_; }
+
+ private:
+  std::string source_;
+  std::vector<param::FieldError> errors_;
+};
+
+// Reads and validates a preset file. Throws PresetError listing every problem found.
+Preset load(const std::filesystem::path& path);
+// The same from JSON text; `source` names it in messages.
+Preset parse(std::string_view json_text, const std::string& source);
+// The file's text for `p`: every field written, in the order of the sections' visit().
+std::string to_json_text(const Preset& p);
+// Writes the file atomically: a temporary file in the same folder, then a rename, so a
+// reader never sees half a preset. Throws PresetError if `p` is invalid or on I/O failure.
+void save(const Preset& p, const std::filesystem::path& path);
+
+}  // namespace pronk::preset
