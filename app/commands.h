@@ -9,5 +9,6 @@ void set_exit_status(int status);
 int exit_status();
 
 void add_info_command(CLI::App& app);
+void add_gait_command(CLI::App& app);
 
 }  // namespace pronk::app
