@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 add_executable(pronk
   main.cpp
   cli_info.cpp
+  cli_eval.cpp
   cli_gait.cpp
 )
 target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

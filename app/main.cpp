@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   pronk::app::add_info_command(app);
+  pronk::app::add_eval_command(app);
   pronk::app::add_gait_command(app);
 
   try {

@@ -11,3 +11,5 @@ pronk_add_test(test_force_distribution_alloc UNIT
 pronk_add_test(test_force_distribution_ipopt
                SOURCES control/test_force_distribution_ipopt.cpp control/stance_cases.cpp
                LIBS pronk_control pronk_model)
+# Virtual model, contact state machine, leg control (fast).
+pronk_add_test(test_controller_parts UNIT SOURCES control/test_controller_parts.cpp LIBS pronk_control pronk_model)

@@ -11,3 +11,13 @@ target_link_libraries(pronk_control
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT
 )
+
+# The controller around the force distribution: virtual model, contact state machine,
+# leg control and the Controller that ties them to the motion generator.
+target_sources(pronk_control PRIVATE
+  virtual_model.cpp
+  contact_state.cpp
+  leg_control.cpp
+  controller.cpp
+)
+target_link_libraries(pronk_control PUBLIC pronk_model pronk_motion pronk_gait)

@@ -132,6 +132,19 @@ double RobotModel::min_reach(int leg) const {
   return std::abs(legs_[leg].segment_lengths_m[1] - legs_[leg].segment_lengths_m[2]);
 }
 
+RobotModel RobotModel::with_limits(double range_margin_rad, double effort_limit_nm) const {
+  RobotModel m = *this;
+  for (auto& leg : m.legs_)
+    for (auto& j : leg.joints) {
+      // Never narrower than a tenth of the range: the joint must still move.
+      const double margin = std::clamp(range_margin_rad, 0.0, 0.45 * (j.upper_rad - j.lower_rad));
+      j.lower_rad += margin;
+      j.upper_rad -= margin;
+      j.effort_nm = std::min(j.effort_nm, std::max(effort_limit_nm, 0.1));
+    }
+  return m;
+}
+
 namespace {
 template <class F>
 JointVector per_joint(const RobotModel& m, F f) {

@@ -116,6 +116,11 @@ class RobotModel {
   double max_reach(int leg) const;
   double min_reach(int leg) const;
 
+  // A copy with every joint range narrowed by `range_margin_rad` at both ends and every
+  // effort limit lowered to at most `effort_limit_nm`: the optimizer's curriculum moves
+  // from an ideal robot towards the real one's limits.
+  RobotModel with_limits(double range_margin_rad, double effort_limit_nm) const;
+
   JointVector lower_limits() const;
   JointVector upper_limits() const;
   JointVector effort_limits() const;

@@ -11,3 +11,19 @@ target_sources(pronk_optimize PRIVATE
   test_functions.cpp
 )
 target_link_libraries(pronk_optimize PUBLIC pronk_random Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# Cost terms of eq. (3) over a roll-out's metrics.
+target_sources(pronk_optimize PRIVATE
+  cost.cpp
+)
+target_link_libraries(pronk_optimize PUBLIC pronk_rollout)
+
+# Gait optimization: parameter space, settings, parallel evaluator (oneTBB), the
+# generation loop with curriculum and checkpoints.
+target_sources(pronk_optimize PRIVATE
+  param_space.cpp
+  settings.cpp
+  evaluator.cpp
+  gait_optimizer.cpp
+)
+target_link_libraries(pronk_optimize PUBLIC pronk_model PRIVATE TBB::tbb)

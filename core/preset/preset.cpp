@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "preset/optimization_section.h"
 #include "preset/sections.h"
 
 namespace pronk::preset {
@@ -77,8 +78,8 @@ Preset from_json(const Json& root, const std::string& source) {
 }  // namespace
 
 std::vector<param::FieldError> Preset::validate() const {
-  auto errors = gait.validate("gait.");
-  for (auto& e : motion.validate("motion.")) errors.push_back(std::move(e));
+  auto errors = setup().validate();
+  for (auto& e : validate_optimization(*this)) errors.push_back(std::move(e));
   return errors;
 }
 
@@ -142,7 +143,10 @@ std::string to_json_text(const Preset& p) {
   root["schema"] = kSchemaVersion;
   if (!p.name.empty()) root["name"] = p.name;
   if (!p.description.empty()) root["description"] = p.description;
-  for (const Section& s : sections()) root[s.key] = s.write(p);
+  for (const Section& s : sections()) {
+    Json section = s.write(p);
+    if (!section.is_null()) root[s.key] = std::move(section);   // e.g. no provenance yet
+  }
   std::string out;
   pretty(root, 0, out);
   return out + "\n";

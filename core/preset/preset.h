@@ -1,9 +1,10 @@
 #pragma once
 // A preset: every tunable number of one gait in one value type, and its JSON file
 // (schema 1). Sections so far: "gait" (the APS parameters, required) and "motion"
-// (optional; each missing key keeps starleth.md's default). Later issues add control,
-// command, simulation and optimization sections to the same struct, file and loader
-// (see preset/sections.cpp: one entry per section).
+// (optional; each missing key keeps starleth.md's default), "control" (the controller's
+// gains and weights), "command" (the commanded motion over time) and "simulation"
+// (physics step, settle time, sensor noise), all optional with defaults. Later issues
+// add the optimization section (see preset/sections.cpp: one entry per section).
 //
 // The file:
 //   {"schema": 1, "name": "trot", "description": "...",
@@ -13,14 +14,18 @@
 // "a[2]" an array element. Unknown keys are errors (a typo must not silently fall back to
 // a default).
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "control/controller_params.h"
 #include "gait/aps.h"
 #include "motion/motion_params.h"
+#include "optimize/settings.h"
 #include "param/scalar.h"
+#include "rollout/setup.h"
 
 namespace pronk::preset {
 
@@ -31,8 +36,23 @@ struct Preset {
   std::string description;   // optional: one line for people
   gait::ApsParams gait;
   motion::MotionParams motion;
+  control::ControllerParams control;        // "control": optional, missing keys keep defaults
+  rollout::CommandProfile command;          // "command": optional
+  rollout::SimulationSettings simulation;   // "simulation": optional
+  optimize::OptimizationSettings optimization;        // "optimization": optional
+  std::optional<optimize::Provenance> provenance;     // "provenance": set by pronk optimize
 
   bool operator==(const Preset&) const = default;
+
+  // What a roll-out of this preset needs, and back.
+  rollout::Setup setup() const { return {gait, motion, control, command, simulation}; }
+  void set_setup(const rollout::Setup& s) {
+    gait = s.gait;
+    motion = s.motion;
+    control = s.control;
+    command = s.command;
+    simulation = s.simulation;
+  }
 
   // Every tunable scalar under its full name ("gait.duty_fore", "motion.swing_apex_m",
   // "motion.hip_height_fore_knots[2]"), with its valid range: the list the GUI sliders and
@@ -52,14 +72,7 @@ struct Preset {
  private:
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
-    auto under = [&f](const char* prefix) {
-      return [&f, prefix](std::string_view name, auto& v, const param::Range& r) {
-        const std::string full = std::string(prefix) + std::string(name);
-        f(std::string_view(full), v, r);
-      };
-    };
-    s.gait.visit(under("gait."));
-    s.motion.visit(under("motion."));
+    rollout::visit_setup_fields(s.gait, s.motion, s.control, s.command, s.simulation, f);
   }
 };
 

@@ -1,5 +1,7 @@
 #include "preset/sections.h"
 
+#include "preset/optimization_section.h"
+
 #include <array>
 
 namespace pronk::preset {
@@ -29,9 +31,28 @@ void read_motion(const Json& j, Preset& p, std::vector<param::FieldError>& error
 }
 Json write_motion(const Preset& p) { return write_fields(p.motion); }
 
-constexpr std::array<Section, 2> kSections = {{
+// Controller, command and simulation: every key optional, defaults from starleth.md.
+void read_control(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
+  read_fields(j, "control.", p.control, Fields::Optional, errors);
+}
+Json write_control(const Preset& p) { return write_fields(p.control); }
+void read_command(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
+  read_fields(j, "command.", p.command, Fields::Optional, errors);
+}
+Json write_command(const Preset& p) { return write_fields(p.command); }
+void read_simulation(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
+  read_fields(j, "simulation.", p.simulation, Fields::Optional, errors);
+}
+Json write_simulation(const Preset& p) { return write_fields(p.simulation); }
+
+constexpr std::array<Section, 7> kSections = {{
     {"gait", true, &read_gait, &write_gait},
     {"motion", false, &read_motion, &write_motion},
+    {"control", false, &read_control, &write_control},
+    {"command", false, &read_command, &write_command},
+    {"simulation", false, &read_simulation, &write_simulation},
+    {"optimization", false, &read_optimization, &write_optimization},
+    {"provenance", false, &read_provenance, &write_provenance},
 }};
 
 }  // namespace

@@ -194,3 +194,14 @@ TEST(RobotModel, ComWithStraightLegsIsBelowTheBaseOrigin) {
   const double expected = -4 * (1.8 * 0.055 + 0.31 * 0.2165 + 0.32 * 0.3525) / 26.82;
   EXPECT_NEAR(c.z(), expected, 1e-12);
 }
+
+TEST(RobotModel, NarrowedLimitsForTheCurriculum) {
+  const auto& m = starleth();
+  const RobotModel n = m.with_limits(0.05, 20.0);
+  EXPECT_DOUBLE_EQ(n.joint(2).upper_rad, -0.1 - 0.05);
+  EXPECT_DOUBLE_EQ(n.joint(2).lower_rad, -2.46 + 0.05);
+  EXPECT_DOUBLE_EQ(n.joint(7).effort_nm, 20.0);
+  EXPECT_DOUBLE_EQ(m.joint(7).effort_nm, 30.0);   // the original is unchanged
+  EXPECT_DOUBLE_EQ(n.with_limits(0, 40).joint(0).effort_nm, 20.0);   // never raised
+  EXPECT_NEAR(n.total_mass(), m.total_mass(), 1e-12);
+}

@@ -62,6 +62,7 @@ TEST(Preset, RoundTripIsLossless) {
     v = r.typical_lower + f * (r.typical_upper - r.typical_lower);
   });
   p.motion.swing_lateral_start = 0.2 / 3.0;
+  p.simulation.seed = 12345;   // a seed is a whole number
   ASSERT_TRUE(p.validate().empty()) << p.validate()[0].message;
   const Preset q = preset::parse(preset::to_json_text(p), "mem");
   EXPECT_EQ(q, p);

@@ -1,0 +1,137 @@
+// `pronk eval --preset P [--seconds S] [--json]`: one closed-loop roll-out, headless.
+// Prints whether and when it fell, distance and speed against the command, body height
+// and pitch ranges, the measured footfalls of each leg against the APS pattern, flight,
+// peak joint speed and power (with the robot limits a gait exceeds), the cost terms of
+// eq. (3) and the real-time factor.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "gait/classify.h"
+#include "optimize/cost.h"
+#include "preset/preset.h"
+#include "rollout/metrics.h"
+#include "rollout/robot_limits.h"
+
+namespace pronk::app {
+namespace {
+
+struct EvalOptions {
+  std::string preset;
+  double seconds = 20.0;
+  bool json = false;
+  bool noise = false;
+};
+
+nlohmann::ordered_json metrics_json(const rollout::RolloutMetrics& m, const optimize::CostBreakdown& cost,
+                                    const std::vector<std::string>& limits) {
+  nlohmann::ordered_json j;
+  j["fell"] = m.fell;
+  j["fall_time_s"] = m.fell ? nlohmann::ordered_json(m.fall_time_s) : nlohmann::ordered_json(nullptr);
+  j["fall_reason"] = m.fall_reason;
+  j["seconds"] = m.seconds;
+  j["distance_m"] = m.distance_m;
+  j["mean_speed_mps"] = m.mean_speed_mps;
+  j["command_speed_mps"] = m.command_speed_mps;
+  j["steady_speed_mps"] = m.steady_speed_mps;
+  j["steady_command_mps"] = m.steady_command_mps;
+  j["body_height_m"] = {m.body_height_m[0], m.body_height_m[1]};
+  j["pitch_rad"] = {m.pitch_rad[0], m.pitch_rad[1]};
+  j["roll_rad"] = {m.roll_rad[0], m.roll_rad[1]};
+  j["flight_fraction"] = m.flight_fraction;
+  j["legs"] = nlohmann::ordered_json::object();
+  for (int leg = 0; leg < 4; ++leg) {
+    const auto& f = m.legs[leg];
+    j["legs"][model::kLegNames[leg]] = {{"duty_factor", f.duty_factor},
+                                        {"touchdown_lag", f.touchdown_lag},
+                                        {"planned_duty_factor", f.planned_duty_factor},
+                                        {"planned_touchdown_lag", f.planned_touchdown_lag},
+                                        {"touchdowns_s", f.touchdowns_s},
+                                        {"liftoffs_s", f.liftoffs_s}};
+  }
+  j["peak_joint_speed_radps"] = m.peak_joint_speed_radps;
+  j["peak_power_w"] = m.peak_power_w;
+  j["peak_torque_nm"] = m.peak_torque_nm;
+  j["mean_stride_s"] = m.mean_stride_s;
+  j["limits_exceeded"] = limits;
+  j["cost"] = {{"total", cost.total}, {"terms", cost.terms}};
+  j["real_time_factor"] = m.real_time_factor;
+  return j;
+}
+
+void print_text(const std::string& source, const preset::Preset& p, const rollout::RolloutMetrics& m,
+                const optimize::CostBreakdown& cost, const std::vector<std::string>& limits) {
+  std::printf("preset     %s (%s)\n", source.c_str(), std::string(gait::class_name(gait::classify(p.gait))).c_str());
+  if (m.fell)
+    std::printf("result     FELL after %.2f s: %s\n", m.fall_time_s, m.fall_reason.c_str());
+  else
+    std::printf("result     ran %.1f s without falling\n", m.seconds);
+  std::printf("distance   %.2f m, mean forward speed %.3f m/s (command %.3f m/s)\n", m.distance_m,
+              m.mean_speed_mps, m.command_speed_mps);
+  if (m.steady_speed_mps != 0.0 || m.steady_command_mps != 0.0)
+    std::printf("steady     %.3f m/s after the ramp (command %.3f m/s)\n", m.steady_speed_mps, m.steady_command_mps);
+  std::printf("body       height %.3f .. %.3f m, pitch %.1f .. %.1f deg\n", m.body_height_m[0], m.body_height_m[1],
+              m.pitch_rad[0] * 180 / M_PI, m.pitch_rad[1] * 180 / M_PI);
+  std::printf("flight     %.1f %% of the time with no foot on the ground\n", 100 * m.flight_fraction);
+  std::printf("\n%-4s %12s %10s %14s %10s %8s\n", "leg", "duty factor", "(planned)", "touch-down lag", "(planned)",
+              "steps");
+  for (int leg = 0; leg < 4; ++leg) {
+    const auto& f = m.legs[leg];
+    std::printf("%-4s %12.3f %10.3f %14.3f %10.3f %8zu\n", model::kLegNames[leg], f.duty_factor,
+                f.planned_duty_factor, f.touchdown_lag, f.planned_touchdown_lag, f.touchdowns_s.size());
+  }
+  std::printf("\npeaks      joint speed %.1f rad/s, power %.0f W, torque %.1f Nm\n", m.peak_joint_speed_radps,
+              m.peak_power_w, m.peak_torque_nm);
+  if (limits.empty()) {
+    std::printf("limits     within StarlETH's joint speed, power, torque and range limits\n");
+  } else {
+    for (const auto& l : limits) std::printf("limits     exceeds %s\n", l.c_str());
+  }
+  std::printf("cost       %.4g:", cost.total);
+  for (const auto& [name, v] : cost.terms)
+    if (v != 0.0) std::printf(" %s %.3g", name.c_str(), v);
+  std::printf("\nspeed      %.1fx real time\n", m.real_time_factor);
+}
+
+int run_eval(const EvalOptions& opt) {
+  preset::Preset p;
+  try {
+    p = preset::load(opt.preset);
+  } catch (const preset::PresetError& e) {
+    std::fprintf(stderr, "pronk eval: %s\n", e.what());
+    return 1;
+  }
+  if (!(opt.seconds > 0) || opt.seconds > 3600) {
+    std::fprintf(stderr, "pronk eval: --seconds is %g, expected a duration in (0, 3600]\n", opt.seconds);
+    return 1;
+  }
+  if (opt.noise) p.simulation.sensor = rollout::SensorNoise::robot_like();
+  const model::RobotModel robot = model::RobotModel::load_default();
+  const rollout::RolloutResult r = rollout::run_rollout(robot, p.setup(), {opt.seconds, true});
+  const auto cost = optimize::rollout_cost(r.metrics, opt.seconds, optimize::CostWeights{}, optimize::CostTargets{});
+  const auto limits = rollout::exceeded_limits(robot, r.metrics);
+  if (opt.json)
+    std::cout << metrics_json(r.metrics, cost, limits).dump(2) << "\n";
+  else
+    print_text(opt.preset, p, r.metrics, cost, limits);
+  return 0;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto opt = std::make_shared<EvalOptions>();
+  auto* cmd = app.add_subcommand("eval", "Run one closed-loop roll-out of a preset headless and report it");
+  cmd->add_option("--preset", opt->preset, "Preset file (presets/*.json)")->required();
+  cmd->add_option("--seconds", opt->seconds, "Seconds of gait after the settle phase (default 20)");
+  cmd->add_flag("--json", opt->json, "Machine-readable output (keys in design.md)");
+  cmd->add_flag("--noise", opt->noise, "Add robot-like sensor noise (0.01 rad, 0.05 rad/s, 1 cm)");
+  cmd->callback([opt] { set_exit_status(run_eval(*opt)); });
+}
+
+}  // namespace pronk::app

@@ -1,0 +1,136 @@
+#include "control/controller.h"
+
+#include <stdexcept>
+
+#include "motion/leg_geometry.h"
+
+namespace pronk::control {
+namespace {
+
+const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
+
+motion::MeasuredState motion_input(const model::RobotModel& model, const Measurement& m) {
+  motion::MeasuredState s;
+  s.base_position = m.base_position;
+  s.base_orientation = m.base_orientation;
+  s.base_linear_velocity = m.base_linear_velocity;
+  s.base_angular_velocity = m.base_angular_velocity;
+  const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
+  for (int leg = 0; leg < 4; ++leg) {
+    s.foot_position[leg] = m.base_position + R * model.foot_position(leg, m.q.segment<3>(3 * leg));
+    s.foot_contact[leg] = m.foot_contact[leg];
+  }
+  return s;
+}
+
+ControllerParams checked(const ControllerParams& p) {
+  const auto errors = p.validate();
+  if (!errors.empty()) throw std::invalid_argument(param::join_messages(errors));
+  return p;
+}
+
+}  // namespace
+
+std::vector<param::FieldError> ControllerParams::validate(std::string_view prefix) const {
+  std::vector<param::FieldError> errors;
+  param::check_ranges(*this, prefix, errors);
+  return errors;
+}
+
+Controller::Controller(const model::RobotModel& model, const gait::ApsParams& gait,
+                       const motion::MotionParams& motion, const ControllerParams& params, ForceSolverKind solver)
+    : model_(model),
+      params_(checked(params)),
+      motion_(gait, motion, motion::LegGeometry::from_model(model)),
+      contact_(params.contact),
+      solver_(make_force_solver(solver)) {}
+
+void Controller::reset() {
+  motion_.reset();
+  contact_.reset();
+  tick_ = {};
+}
+
+void Controller::set_params(const ControllerParams& params) {
+  params_ = checked(params);
+  contact_.set_params(params_.contact);
+}
+
+const JointCommand& Controller::update(double dt, const Measurement& m, const motion::Command& command) {
+  const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
+  const motion::MotionPlan& plan = motion_.update(dt, motion_input(model_, m), command);
+  tick_.plan = plan;
+
+  // Where each foot is and how fast it moves (world), from the measured joints.
+  std::array<Eigen::Vector3d, 4> foot_world, foot_velocity;
+  std::array<Eigen::Matrix3d, 4> J;
+  std::array<Eigen::Vector3d, 4> gravity_torque;
+  const Eigen::Vector3d gravity_base = R.transpose() * kGravity;
+  std::array<LegContactInput, 4> contact_in;
+  for (int leg = 0; leg < 4; ++leg) {
+    const model::LegJoints q = m.q.segment<3>(3 * leg);
+    const Eigen::Vector3d p = R * model_.foot_position(leg, q);
+    J[leg] = model_.foot_jacobian(leg, q);
+    foot_world[leg] = m.base_position + p;
+    foot_velocity[leg] = m.base_linear_velocity + m.base_angular_velocity.cross(p) +
+                         R * (J[leg] * m.dq.segment<3>(3 * leg));
+    gravity_torque[leg] = model_.gravity_torques(leg, q, gravity_base);
+    const auto& lp = plan.legs[leg];
+    contact_in[leg] = {lp.state == gait::LegState::Stance, lp.phase, m.foot_contact[leg],
+                       foot_velocity[leg].head<2>().norm()};
+  }
+  tick_.contact = contact_.update(contact_in);
+
+  // Virtual model: the body wrench that tracks the planned body motion.
+  BodyMotion desired{plan.body.position, plan.body.orientation, plan.body.linear_velocity,
+                     plan.body.angular_velocity};
+  BodyMotion measured{m.base_position, m.base_orientation, m.base_linear_velocity, m.base_angular_velocity};
+  const Eigen::Vector3d base_com = m.base_position + R * model_.base().com;
+  const Eigen::Vector3d com_offset = R * (model_.com(m.q) - model_.base().com);
+  tick_.wrench = virtual_model(params_.vmc, desired, measured, model_.total_mass(), kGravity, com_offset);
+
+  // Force distribution over the support legs.
+  const ForceDistributionParams& fp = params_.force;
+  ForceDistributionProblem problem;
+  problem.force_desired = tick_.wrench.force;
+  problem.torque_desired = tick_.wrench.torque;
+  problem.s_diag << fp.s_force_x, fp.s_force_y, fp.s_force_z, fp.s_torque_x, fp.s_torque_y, fp.s_torque_z;
+  problem.w_diag = Eigen::Vector3d::Constant(fp.w_regularization);
+  std::array<int, 4> slot;
+  slot.fill(-1);
+  for (int leg = 0; leg < 4; ++leg) {
+    if (tick_.contact[leg].role != LegRole::Support) continue;
+    StanceFoot foot;
+    foot.r = foot_world[leg] - base_com;
+    foot.mu = fp.friction_coefficient;
+    foot.f_min = fp.min_normal_force_n;
+    if (fp.use_torque_limits >= 0.5)
+      foot.torque_limits = support_torque_limits(model_, leg, params_.legs, R * J[leg], gravity_torque[leg]);
+    slot[leg] = problem.add_foot(foot);
+  }
+  tick_.forces = solver_->solve(problem);
+
+  // Leg control.
+  JointCommand& c = tick_.command;
+  for (int leg = 0; leg < 4; ++leg) {
+    const model::LegJoints q = m.q.segment<3>(3 * leg);
+    if (slot[leg] >= 0) {
+      tick_.foot_force[leg] = tick_.forces.forces[slot[leg]];
+      command_support_leg(model_, leg, q, R, tick_.foot_force[leg], gravity_torque[leg], c);
+      continue;
+    }
+    tick_.foot_force[leg].setZero();
+    const auto& lp = plan.legs[leg];
+    Eigen::Vector3d target = lp.foot_position;
+    // A late touch-down reaches below the planned foothold until it finds the ground.
+    target.z() -= tick_.contact[leg].search_depth_m;
+    const Eigen::Vector3d rel = target - m.base_position;
+    const Eigen::Vector3d rel_velocity =
+        lp.foot_velocity - m.base_linear_velocity - m.base_angular_velocity.cross(rel);
+    command_position_leg(model_, leg, q, R.transpose() * rel, R.transpose() * rel_velocity, gravity_torque[leg],
+                         params_.legs, c);
+  }
+  return c;
+}
+
+}  // namespace pronk::control

@@ -1,0 +1,92 @@
+#pragma once
+// Every tunable number of the motion controller (the preset's "control" section): the
+// virtual model gains, the force distribution's weights and constraints, leg control and
+// the contact state machine, and the control rate.
+#include <string>
+#include <string_view>
+
+#include "control/contact_state.h"
+#include "control/force_distribution.h"
+#include "control/leg_control.h"
+#include "control/virtual_model.h"
+#include "param/scalar.h"
+
+namespace pronk::control {
+
+struct ForceDistributionParams {
+  // S = diag(s_force_x, s_force_y, s_force_z, s_torque_x, s_torque_y, s_torque_z), the
+  // priorities of the body wrench's components (starleth.md: the trot's); W = w I.
+  double s_force_x = 1.0, s_force_y = 1.0, s_force_z = 1.0;
+  double s_torque_x = 20.0, s_torque_y = 20.0, s_torque_z = 5.0;
+  double w_regularization = 1e-5;
+  double friction_coefficient = 0.7;   // mu of the friction constraint (trot 0.7, walk 0.8)
+  double min_normal_force_n = 2.0;     // F_min
+  double use_torque_limits = 1.0;      // 1: the (2014) joint torque constraints are on
+  bool operator==(const ForceDistributionParams&) const = default;
+
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void visit_impl(Self& s, F& f) {
+    const param::Range weight{0.0, param::kInf, false, false, 0.1, 50.0};
+    f(std::string_view("s_force_x"), s.s_force_x, weight);
+    f(std::string_view("s_force_y"), s.s_force_y, weight);
+    f(std::string_view("s_force_z"), s.s_force_z, weight);
+    f(std::string_view("s_torque_x"), s.s_torque_x, weight);
+    f(std::string_view("s_torque_y"), s.s_torque_y, weight);
+    f(std::string_view("s_torque_z"), s.s_torque_z, weight);
+    f(std::string_view("w_regularization"), s.w_regularization,
+      param::Range{0.0, 1.0, true, false, 1e-7, 1e-3});
+    f(std::string_view("friction_coefficient"), s.friction_coefficient, param::with_typical(param::closed(0.0, 2.0), 0.3, 1.0));
+    f(std::string_view("min_normal_force_n"), s.min_normal_force_n, param::with_typical(param::closed(0.0, 100.0), 0.0, 20.0));
+    f(std::string_view("use_torque_limits"), s.use_torque_limits, param::closed(0.0, 1.0));
+  }
+};
+
+struct ControllerParams {
+  VirtualModelGains vmc;
+  ForceDistributionParams force;
+  LegControlParams legs;
+  ContactParams contact;
+  double control_rate_hz = 400.0;   // starleth.md: 2.5 ms
+  bool operator==(const ControllerParams&) const = default;
+
+  // Names: "vmc.kp_pitch", "force.s_torque_x", "legs.kp_hfe", "contact.slip_speed_mps",
+  // "control_rate_hz" (the preset section prefixes them with "control.").
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+  std::vector<param::FieldError> validate(std::string_view prefix = "control.") const;
+
+ private:
+  template <class Self, class F>
+  static void visit_impl(Self& s, F& f) {
+    auto prefixed = [&f](const char* section) {
+      return [&f, section](std::string_view name, auto& v, const param::Range& r) {
+        const std::string full = std::string(section) + "." + std::string(name);
+        f(std::string_view(full), v, r);
+      };
+    };
+    s.vmc.visit(prefixed("vmc"));
+    s.force.visit(prefixed("force"));
+    s.legs.visit(prefixed("legs"));
+    s.contact.visit(prefixed("contact"));
+    f(std::string_view("control_rate_hz"), s.control_rate_hz, param::with_typical(param::closed(50.0, 2000.0), 100.0, 1000.0));
+  }
+};
+
+}  // namespace pronk::control

@@ -1,0 +1,39 @@
+#include "optimize/evaluator.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <stdexcept>
+#include <thread>
+
+namespace pronk::optimize {
+
+Evaluator::Evaluator(int threads)
+    : threads_(threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}
+
+std::vector<rollout::RolloutMetrics> Evaluator::run(const model::RobotModel& model,
+                                                     const std::vector<rollout::Setup>& setups,
+                                                     double seconds) const {
+  std::vector<rollout::RolloutMetrics> out(setups.size());
+  auto one = [&](std::size_t i) {
+    try {
+      out[i] = rollout::run_rollout(model, setups[i], {seconds, true}).metrics;
+    } catch (const std::invalid_argument& e) {
+      out[i] = {};
+      out[i].fell = true;
+      out[i].fall_time_s = 0.0;
+      out[i].fall_reason = std::string("invalid parameters: ") + e.what();
+    }
+  };
+  tbb::task_arena arena(threads_);
+  arena.execute([&] {
+    // One roll-out per task: they take 0.1-1 s each, far more than scheduling costs.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, setups.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) one(i);
+    });
+  });
+  return out;
+}
+
+}  // namespace pronk::optimize

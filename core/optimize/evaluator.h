@@ -1,0 +1,27 @@
+#pragma once
+// Evaluator: the roll-outs of one generation in parallel (oneTBB), each in its own World.
+// Results are stored by candidate index and each roll-out is a pure function of its
+// setup, so they are identical for 1 or N threads.
+#include <vector>
+
+#include "model/robot_model.h"
+#include "rollout/metrics.h"
+
+namespace pronk::optimize {
+
+class Evaluator {
+ public:
+  // threads <= 0: as many as the machine has.
+  explicit Evaluator(int threads);
+  int threads() const { return threads_; }
+
+  // One roll-out of `seconds` per setup. A setup the controller rejects (a cross-field
+  // condition the box cannot express) counts as a fall at t = 0 with the reason.
+  std::vector<rollout::RolloutMetrics> run(const model::RobotModel& model, const std::vector<rollout::Setup>& setups,
+                                           double seconds) const;
+
+ private:
+  int threads_;
+};
+
+}  // namespace pronk::optimize

@@ -1,0 +1,12 @@
+# pronk_rollout: the closed loop (World + sensor model + Controller) stepped in time, the
+# setup that defines it, fall detection, and the metrics a roll-out reports.
+add_library(pronk_rollout STATIC
+  setup.cpp
+  sensor.cpp
+  fall.cpp
+  simulation.cpp
+  metrics.cpp
+  robot_limits.cpp
+)
+target_include_directories(pronk_rollout PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(pronk_rollout PUBLIC pronk_sim pronk_control pronk_motion pronk_gait pronk_random)

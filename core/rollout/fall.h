@@ -1,0 +1,17 @@
+#pragma once
+// When a roll-out counts as a fall (issue 4): the base below 0.2 m, the trunk or a knee
+// touching the ground, roll or pitch over 60 degrees; and when the simulation diverged.
+#include <string>
+
+#include "sim/world.h"
+
+namespace pronk::rollout {
+
+struct FallCheck {
+  bool fell = false;
+  std::string reason;   // empty when standing
+};
+
+FallCheck check_fall(const sim::RobotState& state);
+
+}  // namespace pronk::rollout

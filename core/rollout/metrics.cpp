@@ -1,0 +1,203 @@
+#include "rollout/metrics.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+
+namespace pronk::rollout {
+namespace {
+
+constexpr double kSpeedPenaltyFrom = 8.0;   // 80 % of the 10 rad/s limit (Section III-A)
+constexpr double kPowerPenaltyFrom = 150.0; // [W]
+// A foot that leaves the ground for less than this is bouncing, not swinging: the contact
+// goes on and no new footfall is counted.
+constexpr double kMinFlightOfFoot = 0.02;   // [s]
+
+double heading_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+double pitch_of(const Eigen::Matrix3d& R) { return std::asin(std::clamp(-R(2, 0), -1.0, 1.0)); }
+double roll_of(const Eigen::Matrix3d& R) { return std::atan2(R(2, 1), R(2, 2)); }
+double wrap01(double x) { return x - std::floor(x); }
+
+// Mean of phases on the unit circle, in [0, 1): touch-downs near 0 and near 1 average to 0.
+double circular_mean(const std::vector<double>& phases) {
+  std::complex<double> sum = 0;
+  for (double p : phases) sum += std::polar(1.0, 2 * M_PI * p);
+  if (std::abs(sum) < 1e-12) return 0.0;
+  return wrap01(std::arg(sum) / (2 * M_PI));
+}
+
+}  // namespace
+
+MetricsRecorder::MetricsRecorder(const Simulation& sim, double warmup_cycles)
+    : dt_(sim.setup().simulation.time_step_s),
+      warmup_s_(warmup_cycles * sim.setup().gait.cycle_fore_s),
+      cycle_s_(sim.setup().gait.cycle_fore_s),
+      steady_from_s_((sim.setup().command.ramp_strides + 1.0) * sim.setup().gait.cycle_fore_s) {
+  m_.body_height_m = {1e9, -1e9};
+  m_.pitch_rad = {1e9, -1e9};
+  m_.roll_rad = {1e9, -1e9};
+  m_.range_used_rad = 1e9;
+  const auto& g = sim.setup().gait;
+  const double lags[4] = {0.0, g.lag_fore, g.lag_pair, g.lag_pair + g.lag_hind * g.cycle_hind_s / g.cycle_fore_s};
+  for (int leg = 0; leg < 4; ++leg) {
+    m_.legs[leg].planned_duty_factor = gait::is_fore(leg) ? g.duty_fore : g.duty_hind;
+    m_.legs[leg].planned_touchdown_lag = wrap01(lags[leg]);
+  }
+}
+
+void MetricsRecorder::record(const Simulation& sim) {
+  const sim::RobotState& s = sim.state();
+  if (!sim.walking()) return;
+  const double t = sim.gait_time_s();
+  const Eigen::Matrix3d R = s.base_pose.linear();
+  const Eigen::Vector3d p = s.base_pose.translation();
+  const double contact_force = sim.setup().simulation.sensor.contact_force_n;
+  if (first_) {
+    start_ = p;
+    heading0_ = heading_of(R);
+    for (int leg = 0; leg < 4; ++leg) in_contact_[leg] = s.feet[leg].contact && s.feet[leg].force.z() >= contact_force;
+    last_tau_ = s.tau;
+    first_ = false;
+  }
+  ++samples_;
+  m_.seconds = t;
+
+  const Eigen::Vector2d travel = (p - start_).head<2>();
+  m_.distance_m = travel.norm();
+  m_.forward_distance_m = travel.dot(Eigen::Vector2d(std::cos(heading0_), std::sin(heading0_)));
+  m_.body_height_m = {std::min(m_.body_height_m[0], p.z()), std::max(m_.body_height_m[1], p.z())};
+  const double pitch = pitch_of(R), roll = roll_of(R);
+  m_.pitch_rad = {std::min(m_.pitch_rad[0], pitch), std::max(m_.pitch_rad[1], pitch)};
+  m_.roll_rad = {std::min(m_.roll_rad[0], roll), std::max(m_.roll_rad[1], roll)};
+
+  const motion::Command cmd = sim.command();
+  command_sum_ += cmd.forward_mps * dt_;
+  if (t >= cycle_s_) {
+    const Eigen::Vector3d v_heading = Eigen::AngleAxisd(-heading_of(R), Eigen::Vector3d::UnitZ()) * s.base_linear_velocity;
+    tracking_sum_ += (v_heading.x() - cmd.forward_mps) * (v_heading.x() - cmd.forward_mps) * dt_;
+    tracking_s_ += dt_;
+    if (t >= steady_from_s_) {
+      steady_speed_sum_ += v_heading.x() * dt_;
+      steady_command_sum_ += cmd.forward_mps * dt_;
+      steady_s_ += dt_;
+    }
+  }
+
+  const long stride = static_cast<long>(std::floor(t / cycle_s_));
+  if (stride != stride_index_) {
+    m_.body_apex_per_stride_m.push_back(p.z());
+    stride_index_ = stride;
+  } else {
+    m_.body_apex_per_stride_m.back() = std::max(m_.body_apex_per_stride_m.back(), p.z());
+  }
+
+  // Joint effort and limits.
+  const auto& model = sim.model();
+  for (int j = 0; j < model::kNumJoints; ++j) {
+    const double tau = s.tau[j], dq = s.dq[j], power = tau * dq;
+    EffortIntegrals& e = m_.effort;
+    e.torque_squared += tau * tau * dt_;
+    e.positive_work_j += std::max(0.0, power) * dt_;
+    e.torque_rate += std::abs(tau - last_tau_[j]);
+    const double over_speed = std::max(0.0, std::abs(dq) - kSpeedPenaltyFrom);
+    e.joint_speed_excess += over_speed * over_speed * dt_;
+    const double over_power = std::max(0.0, std::abs(power) - kPowerPenaltyFrom);
+    e.power_excess += over_power * over_power * dt_;
+    if (s.clamped[j]) e.clamped_time_s += dt_;
+    const double margin = std::min(s.q[j] - model.joint(j).lower_rad, model.joint(j).upper_rad - s.q[j]);
+    if (margin < 0.01) e.joint_limit_time_s += dt_;
+    m_.range_used_rad = std::min(m_.range_used_rad, margin);
+    m_.peak_joint_speed_radps = std::max(m_.peak_joint_speed_radps, std::abs(dq));
+    m_.peak_power_w = std::max(m_.peak_power_w, std::abs(power));
+    m_.peak_torque_nm = std::max(m_.peak_torque_nm, std::abs(tau));
+  }
+  last_tau_ = s.tau;
+
+  // Footfalls from the measured contacts.
+  const bool evaluated = t >= warmup_s_;
+  bool any_contact = false;
+  for (int leg = 0; leg < 4; ++leg) {
+    const bool c = s.feet[leg].contact && s.feet[leg].force.z() >= contact_force;
+    LegFootfalls& f = m_.legs[leg];
+    if (c && !in_contact_[leg]) {
+      if (!f.liftoffs_s.empty() && t - last_liftoff_s_[leg] < kMinFlightOfFoot) {
+        f.liftoffs_s.pop_back();   // a bounce: the stance goes on
+      } else {
+        f.touchdowns_s.push_back(t);
+        if (swing_apex_[leg] > 0) m_.foot_apex_per_swing_m.push_back(swing_apex_[leg]);
+      }
+      swing_apex_[leg] = 0;
+    }
+    if (!c && in_contact_[leg]) {
+      f.liftoffs_s.push_back(t);
+      last_liftoff_s_[leg] = t;
+    }
+    if (!c) {
+      const double clearance = s.feet[leg].position.z() - model.leg(leg).foot_radius_m;
+      swing_apex_[leg] = std::max(swing_apex_[leg], clearance);
+    }
+    in_contact_[leg] = c;
+    any_contact |= c;
+    if (evaluated && c) stance_s_[leg] += dt_;
+  }
+  if (evaluated) {
+    evaluated_s_ += dt_;
+    if (!any_contact) flight_s_ += dt_;
+  }
+}
+
+RolloutMetrics MetricsRecorder::finish(const Simulation& sim, double wall_seconds) const {
+  RolloutMetrics m = m_;
+  m.fell = sim.fall().fell;
+  m.fall_reason = sim.fall().reason;
+  m.fall_time_s = m.fell ? sim.fall_time_s() - sim.setup().simulation.settle_s : -1.0;
+  if (samples_ == 0) {
+    m.body_height_m = m.pitch_rad = m.roll_rad = {0, 0};
+    m.range_used_rad = 0;
+  }
+  m.mean_speed_mps = m.seconds > 0 ? m.forward_distance_m / m.seconds : 0.0;
+  m.command_speed_mps = m.seconds > 0 ? command_sum_ / m.seconds : 0.0;
+  m.speed_tracking_error = tracking_s_ > 0 ? tracking_sum_ / tracking_s_ : 0.0;
+  m.steady_speed_mps = steady_s_ > 0 ? steady_speed_sum_ / steady_s_ : 0.0;
+  m.steady_command_mps = steady_s_ > 0 ? steady_command_sum_ / steady_s_ : 0.0;
+  m.flight_fraction = evaluated_s_ > 0 ? flight_s_ / evaluated_s_ : 0.0;
+  const double total_s = sim.time_s();
+  m.real_time_factor = wall_seconds > 0 ? total_s / wall_seconds : 0.0;
+
+  auto phases = [&](const std::vector<double>& times) {
+    std::vector<double> out;
+    for (double t : times)
+      if (t >= warmup_s_) out.push_back(wrap01(t / cycle_s_));
+    return out;
+  };
+  const double lf_phase = circular_mean(phases(m.legs[0].touchdowns_s));
+  for (int leg = 0; leg < 4; ++leg) {
+    LegFootfalls& f = m.legs[leg];
+    f.duty_factor = evaluated_s_ > 0 ? stance_s_[leg] / evaluated_s_ : 0.0;
+    const auto ph = phases(f.touchdowns_s);
+    f.touchdown_lag = ph.empty() ? 0.0 : wrap01(circular_mean(ph) - lf_phase);
+  }
+  std::vector<double> lf;
+  for (double t : m.legs[0].touchdowns_s)
+    if (t >= warmup_s_) lf.push_back(t);
+  if (lf.size() >= 2) m.mean_stride_s = (lf.back() - lf.front()) / static_cast<double>(lf.size() - 1);
+  return m;
+}
+
+RolloutResult run_rollout(const model::RobotModel& model, const Setup& setup, const RolloutOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Simulation sim(model, setup);
+  MetricsRecorder recorder(sim);
+  const double end_s = setup.simulation.settle_s + options.seconds;
+  const long steps = std::lround(end_s / setup.simulation.time_step_s);
+  for (long i = 0; i < steps; ++i) {
+    sim.step();
+    recorder.record(sim);
+    if (options.stop_on_fall && sim.fall().fell) break;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return {recorder.finish(sim, wall)};
+}
+
+}  // namespace pronk::rollout

@@ -1,0 +1,102 @@
+#pragma once
+// What a roll-out measured, accumulated online at every physics step so that a long
+// roll-out needs no trace in memory: distance and speed, body height and pitch ranges,
+// the footfalls of each leg from its contacts (duty factor, touch-down lag), flight,
+// peak joint speed and power, and the integrals the optimizer's cost terms (eq. 3) use.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "rollout/simulation.h"
+
+namespace pronk::rollout {
+
+struct LegFootfalls {
+  std::vector<double> touchdowns_s;   // gait time of each measured touch-down
+  std::vector<double> liftoffs_s;
+  double duty_factor = 0.0;           // measured stance fraction over the evaluated cycles
+  double touchdown_lag = 0.0;         // mean touch-down phase after LF's, fraction of D_f, [0, 1)
+  double planned_duty_factor = 0.0;
+  double planned_touchdown_lag = 0.0;
+};
+
+// Integrals and extremes for the cost terms, over the walking part of the roll-out.
+struct EffortIntegrals {
+  double torque_squared = 0.0;          // sum_i int tau_i^2 dt [N^2 m^2 s]
+  double positive_work_j = 0.0;         // sum_i int max(0, tau_i dq_i) dt
+  double torque_rate = 0.0;             // sum_i int |d tau_i / dt| dt [Nm]
+  double joint_speed_excess = 0.0;      // sum_i int max(0, |dq_i| - 8)^2 dt
+  double power_excess = 0.0;            // sum_i int max(0, |tau_i dq_i| - 150)^2 dt
+  double clamped_time_s = 0.0;          // sum_i time with joint i's torque clamped
+  double joint_limit_time_s = 0.0;      // sum_i time with joint i within 0.01 rad of a limit
+};
+
+struct RolloutMetrics {
+  bool fell = false;
+  double fall_time_s = -1.0;            // gait time of the fall
+  std::string fall_reason;
+  double seconds = 0.0;                 // gait time simulated
+  double distance_m = 0.0;              // base travel in the ground plane
+  double forward_distance_m = 0.0;      // along the initial heading
+  double mean_speed_mps = 0.0;          // forward distance / seconds
+  double command_speed_mps = 0.0;       // mean commanded forward speed
+  double speed_tracking_error = 0.0;    // int (v_fwd - v_cmd)^2 dt / seconds, after the first stride
+  // Mean forward speed and command once the command ramp is over (plus one stride).
+  double steady_speed_mps = 0.0;
+  double steady_command_mps = 0.0;
+  std::array<double, 2> body_height_m{};   // [min, max] of the base origin
+  std::array<double, 2> pitch_rad{};
+  std::array<double, 2> roll_rad{};
+  double flight_fraction = 0.0;         // share of the evaluated time with no foot in contact
+  std::array<LegFootfalls, 4> legs;
+  double peak_joint_speed_radps = 0.0;
+  double peak_power_w = 0.0;
+  double peak_torque_nm = 0.0;
+  double range_used_rad = 0.0;          // closest approach to a joint limit (negative: beyond)
+  EffortIntegrals effort;
+  std::vector<double> body_apex_per_stride_m;   // highest base height in each fore cycle
+  std::vector<double> foot_apex_per_swing_m;    // highest foot clearance in each swing (all legs)
+  double mean_stride_s = 0.0;           // measured mean LF touch-down interval
+  double real_time_factor = 0.0;
+};
+
+// Accumulates RolloutMetrics from a Simulation, one physics step at a time.
+class MetricsRecorder {
+ public:
+  // The first `warmup_cycles` fore cycles of the gait are left out of footfall statistics.
+  explicit MetricsRecorder(const Simulation& sim, double warmup_cycles = 2.0);
+  void record(const Simulation& sim);
+  RolloutMetrics finish(const Simulation& sim, double wall_seconds) const;
+
+ private:
+  RolloutMetrics m_;
+  double dt_;
+  double warmup_s_;
+  double cycle_s_;
+  Eigen::Vector3d start_;
+  double heading0_ = 0.0;
+  double evaluated_s_ = 0.0, flight_s_ = 0.0, command_sum_ = 0.0, tracking_sum_ = 0.0, tracking_s_ = 0.0;
+  double steady_from_s_ = 0.0, steady_s_ = 0.0, steady_speed_sum_ = 0.0, steady_command_sum_ = 0.0;
+  std::array<double, 4> last_liftoff_s_{};
+  std::array<double, 4> stance_s_{};
+  std::array<bool, 4> in_contact_{};
+  std::array<double, 4> swing_apex_{};
+  model::JointVector last_tau_ = model::JointVector::Zero();
+  bool first_ = true;
+  long stride_index_ = -1;
+  int samples_ = 0;
+};
+
+struct RolloutOptions {
+  double seconds = 20.0;              // of gait, after the settle phase
+  bool stop_on_fall = true;
+};
+
+struct RolloutResult {
+  RolloutMetrics metrics;
+};
+
+// One closed-loop roll-out: settle, then `seconds` of the setup's gait.
+RolloutResult run_rollout(const model::RobotModel& model, const Setup& setup, const RolloutOptions& options = {});
+
+}  // namespace pronk::rollout

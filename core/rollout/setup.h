@@ -1,0 +1,124 @@
+#pragma once
+// Everything that defines a closed-loop roll-out apart from the robot model: the gait,
+// motion and control parameters, the commanded motion over time and the simulation
+// settings. A preset file holds one Setup (plus optimization settings); a roll-out is a
+// pure function of it.
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "control/controller_params.h"
+#include "gait/aps.h"
+#include "motion/motion_params.h"
+#include "motion/motion_plan.h"
+#include "param/scalar.h"
+#include "rollout/sensor.h"
+
+namespace pronk::rollout {
+
+// The desired motion over time: a forward speed ramped from start to end over a number
+// of strides after the gait starts (the paper's flying trot: 0 to 0.25 m/s within 10
+// strides), constant lateral speed and yaw rate.
+struct CommandProfile {
+  double forward_start_mps = 0.0;
+  double forward_end_mps = 0.0;
+  double ramp_strides = 10.0;
+  double lateral_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+  bool operator==(const CommandProfile&) const = default;
+
+  // The command `gait_time_s` after the gait started, with fore cycles of `cycle_s`.
+  motion::Command at(double gait_time_s, double cycle_s) const;
+
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void visit_impl(Self& s, F& f) {
+    const param::Range speed = param::with_typical(param::closed(-3.0, 3.0), -1.0, 1.0);
+    f(std::string_view("forward_start_mps"), s.forward_start_mps, speed);
+    f(std::string_view("forward_end_mps"), s.forward_end_mps, speed);
+    f(std::string_view("ramp_strides"), s.ramp_strides, param::with_typical(param::closed(0.0, 1000.0), 0.0, 20.0));
+    f(std::string_view("lateral_mps"), s.lateral_mps, speed);
+    f(std::string_view("yaw_rate_radps"), s.yaw_rate_radps, param::with_typical(param::closed(-3.0, 3.0), -1.0, 1.0));
+  }
+};
+
+struct SimulationSettings {
+  double time_step_s = 0.001;      // physics step
+  double settle_s = 0.5;           // standing still before the gait starts
+  double ground_friction = 0.8;
+  SensorNoise sensor;
+  double seed = 1;                 // sensor noise seed (a whole number)
+  bool operator==(const SimulationSettings&) const = default;
+
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void visit_impl(Self& s, F& f) {
+    f(std::string_view("time_step_s"), s.time_step_s, param::with_typical(param::closed(1e-4, 0.005), 2.5e-4, 0.002));
+    f(std::string_view("settle_s"), s.settle_s, param::with_typical(param::closed(0.0, 10.0), 0.0, 2.0));
+    f(std::string_view("ground_friction"), s.ground_friction, param::with_typical(param::closed(0.0, 5.0), 0.2, 1.5));
+    f(std::string_view("seed"), s.seed, param::with_typical(param::closed(0.0, 9007199254740992.0), 0.0, 1000.0));
+    s.sensor.visit([&f](std::string_view name, auto& v, const param::Range& r) {
+      const std::string full = "sensor." + std::string(name);
+      f(std::string_view(full), v, r);
+    });
+  }
+};
+
+// Visits every scalar of the five sections under its full name ("gait.duty_fore",
+// "control.vmc.kp_pitch", ...): the one list that Setup, Preset, the GUI sliders and the
+// optimizer's ParamSpace share.
+template <class G, class M, class C, class Cmd, class Sim, class F>
+void visit_setup_fields(G& gait, M& motion, C& control, Cmd& command, Sim& simulation, F& f) {
+  auto under = [&f](const char* prefix) {
+    return [&f, prefix](std::string_view name, auto& v, const param::Range& r) {
+      const std::string full = std::string(prefix) + std::string(name);
+      f(std::string_view(full), v, r);
+    };
+  };
+  gait.visit(under("gait."));
+  motion.visit(under("motion."));
+  control.visit(under("control."));
+  command.visit(under("command."));
+  simulation.visit(under("simulation."));
+}
+
+struct Setup {
+  gait::ApsParams gait;
+  motion::MotionParams motion;
+  control::ControllerParams control;
+  CommandProfile command;
+  SimulationSettings simulation;
+  bool operator==(const Setup&) const = default;
+
+  template <class F>
+  void visit(F&& f) {
+    visit_setup_fields(gait, motion, control, command, simulation, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_setup_fields(gait, motion, control, command, simulation, f);
+  }
+
+  // Every bad field of every section, with its path ("gait.duty_fore", ...).
+  std::vector<param::FieldError> validate() const;
+};
+
+}  // namespace pronk::rollout

@@ -1,0 +1,105 @@
+#include "rollout/simulation.h"
+
+#include <stdexcept>
+
+namespace pronk::rollout {
+namespace {
+
+const Setup& checked(const Setup& s) {
+  const auto errors = s.validate();
+  if (!errors.empty()) throw std::invalid_argument(param::join_messages(errors));
+  return s;
+}
+
+sim::WorldSettings world_settings(const Setup& s) {
+  sim::WorldSettings w;
+  w.time_step_s = s.simulation.time_step_s;
+  w.ground_friction = s.simulation.ground_friction;
+  return w;
+}
+
+}  // namespace
+
+model::JointVector Simulation::standing_pose(const model::RobotModel& model, const motion::MotionParams& motion) {
+  model::JointVector q;
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    const auto& L = model.leg(leg);
+    const double h = gait::is_fore(leg) ? motion.hip_height_fore_m : motion.hip_height_hind_m;
+    const model::Vec3 foot = L.hip + model::Vec3(motion.foot_offset_x_m[leg], motion.foot_offset_y_m[leg],
+                                                 -(h - L.foot_radius_m));
+    q.segment<3>(3 * leg) = model.inverse_kinematics(leg, foot);
+  }
+  return q;
+}
+
+Simulation::Simulation(const model::RobotModel& model, const Setup& setup, control::ForceSolverKind solver)
+    : model_(model),
+      setup_(checked(setup)),
+      world_(model, world_settings(setup)),
+      controller_(model, setup.gait, setup.motion, setup.control, solver),
+      sensor_(setup.simulation.sensor, static_cast<std::uint64_t>(setup.simulation.seed)) {
+  reset();
+}
+
+void Simulation::reset() {
+  stand_pose_ = standing_pose(model_, setup_.motion);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  // Hips at the mean planned height, feet just on the ground.
+  pose.translation().z() = 0.5 * (setup_.motion.hip_height_fore_m + setup_.motion.hip_height_hind_m);
+  world_.reset(pose, stand_pose_);
+  sensor_ = Sensor(setup_.simulation.sensor, static_cast<std::uint64_t>(setup_.simulation.seed));
+  controller_.reset();
+  controller_started_ = false;
+  last_tick_s_ = next_tick_s_ = 0.0;
+  fall_ = {};
+  fall_time_s_ = -1.0;
+  ticked_ = false;
+}
+
+motion::Command Simulation::command() const {
+  if (command_override_) return *command_override_;
+  return setup_.command.at(std::max(0.0, gait_time_s()), setup_.gait.cycle_fore_s);
+}
+
+void Simulation::set_setup(const Setup& setup) {
+  checked(setup);
+  controller_.set_gait(setup.gait);
+  controller_.set_motion(setup.motion);
+  controller_.set_params(setup.control);
+  sensor_.set_noise(setup.simulation.sensor);
+  setup_ = setup;
+}
+
+void Simulation::step() {
+  ticked_ = false;
+  const double t = world_.time();
+  if (!walking()) {
+    // Settling: the joints hold the standing pose in the actuators' position mode.
+    const auto& legs = setup_.control.legs;
+    command_ = {};
+    for (int leg = 0; leg < model::kNumLegs; ++leg) {
+      command_.q_des.segment<3>(3 * leg) = stand_pose_.segment<3>(3 * leg);
+      command_.kp.segment<3>(3 * leg) = legs.kp();
+      command_.kd.segment<3>(3 * leg) = legs.kd();
+    }
+  } else if (!controller_started_ || t >= next_tick_s_ - 1e-9) {
+    // With a 1 ms physics step a 400 Hz controller ticks every 2 or 3 steps; its dt is
+    // the real time since the last tick, so the gait clock never drifts.
+    const double dt = controller_started_ ? t - last_tick_s_ : 0.0;
+    measurement_ = sensor_.measure(world_.state());
+    command_ = controller_.update(dt, measurement_, command());
+    last_tick_s_ = t;
+    next_tick_s_ = (controller_started_ ? next_tick_s_ : t) + controller_.period_s();
+    controller_started_ = true;
+    ticked_ = true;
+  }
+  const sim::RobotState& s = world_.state();
+  world_.set_joint_torques(control::actuator_torque(command_, s.q, s.dq));
+  world_.step();
+  if (!fall_.fell) {
+    fall_ = check_fall(world_.state());
+    if (fall_.fell) fall_time_s_ = world_.time();
+  }
+}
+
+}  // namespace pronk::rollout

@@ -1,0 +1,77 @@
+#pragma once
+// Simulation: the closed loop of one robot, stepped one physics step at a time. A World,
+// the sensor model and the Controller, with the controller's ticks at its own rate. The
+// robot starts standing on its feet, is held by a joint PD for `settle_s`, then walks the
+// setup's gait under the command profile. The GUI steps one of these live; roll-outs
+// step one to the end.
+#include <memory>
+#include <optional>
+
+#include "control/controller.h"
+#include "model/robot_model.h"
+#include "rollout/fall.h"
+#include "rollout/sensor.h"
+#include "rollout/setup.h"
+#include "sim/world.h"
+
+namespace pronk::rollout {
+
+class Simulation {
+ public:
+  // Throws std::invalid_argument listing every bad field if the setup is invalid.
+  Simulation(const model::RobotModel& model, const Setup& setup,
+             control::ForceSolverKind solver = control::ForceSolverKind::ActiveSet);
+
+  // Back to the standing start (terrain stays).
+  void reset();
+  // One physics step (and a control tick when one is due).
+  void step();
+
+  double time_s() const { return world_.time(); }
+  // Time since the gait started; negative while settling.
+  double gait_time_s() const { return world_.time() - setup_.simulation.settle_s; }
+  bool walking() const { return gait_time_s() >= 0.0; }
+  // The first fall since reset (it stays set; the simulation itself goes on).
+  const FallCheck& fall() const { return fall_; }
+  double fall_time_s() const { return fall_time_s_; }
+
+  // Live changes (the GUI): parameters take effect at the next control tick without a
+  // jump in the gait phase. Throws std::invalid_argument for an invalid setup.
+  void set_setup(const Setup& setup);
+  const Setup& setup() const { return setup_; }
+  // Overrides the command profile (GUI sliders); nullopt returns to the profile.
+  void set_command_override(std::optional<motion::Command> command) { command_override_ = command; }
+  motion::Command command() const;
+
+  const model::RobotModel& model() const { return model_; }
+  sim::World& world() { return world_; }
+  const sim::World& world() const { return world_; }
+  const sim::RobotState& state() const { return world_.state(); }
+  const control::Controller& controller() const { return controller_; }
+  const control::Measurement& measurement() const { return measurement_; }
+  // Whether the last step() ran a control tick.
+  bool ticked() const { return ticked_; }
+
+  // The standing pose the robot starts in: feet below the hips (plus the motion's foot
+  // offsets), hips at the motion's hip heights.
+  static model::JointVector standing_pose(const model::RobotModel& model, const motion::MotionParams& motion);
+
+ private:
+  const model::RobotModel& model_;
+  Setup setup_;
+  sim::World world_;
+  control::Controller controller_;
+  Sensor sensor_;
+  control::Measurement measurement_;
+  control::JointCommand command_;
+  model::JointVector stand_pose_;
+  double last_tick_s_ = 0.0;
+  double next_tick_s_ = 0.0;
+  bool controller_started_ = false;
+  bool ticked_ = false;
+  FallCheck fall_;
+  double fall_time_s_ = -1.0;
+  std::optional<motion::Command> command_override_;
+};
+
+}  // namespace pronk::rollout

@@ -1,0 +1,137 @@
+// Virtual model control, the contact state machine and leg control on their own.
+#include <gtest/gtest.h>
+
+#include "control/contact_state.h"
+#include "control/controller_params.h"
+#include "control/leg_control.h"
+#include "control/virtual_model.h"
+#include "model/robot_model.h"
+
+using namespace pronk::control;
+using Eigen::Vector3d;
+
+TEST(VirtualModel, AtTheTargetOnlyGravityIsCompensated) {
+  BodyMotion target;
+  target.position = Vector3d(0.1, 0.2, 0.42);
+  const BodyWrench w = virtual_model(VirtualModelGains{}, target, target, 26.8, Vector3d(0, 0, -9.81));
+  EXPECT_TRUE(w.force.isApprox(Vector3d(0, 0, 26.8 * 9.81), 1e-12));
+  EXPECT_LT(w.torque.norm(), 1e-12);
+}
+
+TEST(VirtualModel, GainsActAlongTheHeadingFrame) {
+  VirtualModelGains g;
+  g.heading = {100, 0, 0};
+  g.lateral = {0, 0, 0};
+  g.vertical = {0, 0, 0};
+  BodyMotion desired, measured;
+  // Robot turned by 90 degrees: its heading is world +y.
+  measured.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()));
+  desired.orientation = measured.orientation;
+  desired.position = Vector3d(0, 0.1, 0);   // 10 cm ahead along the heading
+  const BodyWrench w = virtual_model(g, desired, measured, 0.0, Vector3d(0, 0, -9.81));
+  EXPECT_TRUE(w.force.isApprox(Vector3d(0, 10, 0), 1e-9)) << w.force.transpose();
+  // The lateral gain is zero, so a sideways error (world x here) gives no force.
+  desired.position = Vector3d(0.1, 0, 0);
+  EXPECT_LT(virtual_model(g, desired, measured, 0.0, Vector3d(0, 0, -9.81)).force.norm(), 1e-9);
+}
+
+TEST(VirtualModel, PitchErrorGivesARestoringTorque) {
+  VirtualModelGains g;
+  BodyMotion desired, measured;
+  measured.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Vector3d::UnitY()));  // nose down
+  const BodyWrench w = virtual_model(g, desired, measured, 0.0, Vector3d(0, 0, -9.81));
+  EXPECT_NEAR(w.torque.y(), -g.pitch.kp * 0.1, 1e-9);
+  EXPECT_NEAR(w.torque.x(), 0.0, 1e-9);
+  // Feed-forward on the desired speed: heading kff 60 at 0.5 m/s.
+  desired = measured = BodyMotion{};
+  desired.linear_velocity = Vector3d(0.5, 0, 0);
+  measured.linear_velocity = Vector3d(0.5, 0, 0);
+  EXPECT_NEAR(virtual_model(g, desired, measured, 0.0, Vector3d::Zero()).force.x(), 60 * 0.5, 1e-9);
+}
+
+TEST(VirtualModel, LegWeightOffsetNeedsATorque) {
+  BodyMotion m;
+  // CoM 2 cm ahead of the base CoM: the feet must pitch the body up against it.
+  const BodyWrench w = virtual_model(VirtualModelGains{}, m, m, 10.0, Vector3d(0, 0, -10), Vector3d(0.02, 0, 0));
+  EXPECT_NEAR(w.torque.y(), -(0.02 * 100.0), 1e-12);   // -(r x F_g).y with F_g = (0,0,-100)
+}
+
+TEST(ContactStateMachine, FollowsTheTableOfStarlETHsController) {
+  ContactStateMachine sm;
+  std::array<LegContactInput, 4> in{};
+  // Stance + contact: support. Stance, no contact: searching, deeper every tick.
+  in[0] = {true, 0.0, true, 0.0};
+  in[1] = {true, 0.0, false, 0.0};
+  // Stance, slipping. Swing without contact.
+  in[2] = {true, 0.0, true, 1.0};
+  in[3] = {false, 0.5, false, 0.0};
+  auto s = sm.update(in);
+  EXPECT_EQ(s[0].role, LegRole::Support);
+  EXPECT_EQ(s[1].role, LegRole::SearchingContact);
+  EXPECT_DOUBLE_EQ(s[1].search_depth_m, 0.01);
+  EXPECT_EQ(s[2].role, LegRole::Slipping);
+  EXPECT_EQ(s[3].role, LegRole::Swing);
+  s = sm.update(in);
+  EXPECT_DOUBLE_EQ(s[1].search_depth_m, 0.02);
+  for (int i = 0; i < 20; ++i) s = sm.update(in);
+  EXPECT_DOUBLE_EQ(s[1].search_depth_m, 0.10);   // capped
+  // Swing with contact: late lift-off (<= 0.3), obstacle (0.3..0.6), early touch-down (> 0.6).
+  in[3] = {false, 0.2, true, 0.0};
+  EXPECT_EQ(sm.update(in)[3].role, LegRole::Swing);
+  in[3] = {false, 0.45, true, 0.0};
+  EXPECT_EQ(sm.update(in)[3].role, LegRole::Swing);
+  in[3] = {false, 0.7, true, 0.0};
+  EXPECT_EQ(sm.update(in)[3].role, LegRole::Support);
+  // Found the ground: the search ends.
+  in[1] = {true, 0.1, true, 0.0};
+  s = sm.update(in);
+  EXPECT_EQ(s[1].role, LegRole::Support);
+  EXPECT_DOUBLE_EQ(s[1].search_depth_m, 0.0);
+}
+
+TEST(LegControl, SupportLegTorquesHoldTheForceStatically) {
+  const auto model = pronk::model::RobotModel::load_default();
+  const pronk::model::LegJoints q(0.05, 0.6, -1.2);
+  const Vector3d F(10, -5, 70);
+  JointCommand c;
+  command_support_leg(model, 0, q, Eigen::Matrix3d::Identity(), F, Vector3d::Zero(), c);
+  // Virtual work: the torques balance F at the foot, tau = -J^T F.
+  const Eigen::Matrix3d J = model.foot_jacobian(0, q);
+  EXPECT_TRUE(c.tau_ff.segment<3>(0).isApprox(-J.transpose() * F, 1e-12));
+  EXPECT_TRUE(c.kp.isZero());
+  // Body weight bends the front knee (negative KFE) further: supporting it takes a
+  // positive knee torque, which is the direction the unilateral limit keeps.
+  EXPECT_GT(c.tau_ff[2], 0.0);
+  const TorqueLimits lim = support_torque_limits(model, 0, LegControlParams{}, J, Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(lim.tau_min[2], 0.0);
+  EXPECT_DOUBLE_EQ(lim.tau_max[2], 20.0);
+  const TorqueLimits hind = support_torque_limits(model, 2, LegControlParams{}, J, Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(hind.tau_max[2], 0.0);
+  EXPECT_DOUBLE_EQ(hind.tau_min[2], -20.0);
+}
+
+TEST(LegControl, PositionLegTargetsTheFootThroughInverseKinematics) {
+  const auto model = pronk::model::RobotModel::load_default();
+  const pronk::model::LegJoints q(0.0, 0.5, -1.0);
+  const Vector3d target = model.foot_position(1, pronk::model::LegJoints(0.1, 0.7, -1.3));
+  JointCommand c;
+  LegControlParams p;
+  EXPECT_TRUE(command_position_leg(model, 1, q, target, Vector3d::Zero(), Vector3d::Zero(), p, c));
+  EXPECT_LT((c.q_des.segment<3>(3) - pronk::model::LegJoints(0.1, 0.7, -1.3)).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(c.kp[3], p.kp_haa);
+  EXPECT_DOUBLE_EQ(c.kd[5], p.kd_kfe);
+  // The actuator's PD drives towards the target.
+  const auto tau = actuator_torque(c, JointVector::Zero(), JointVector::Zero());
+  EXPECT_GT(tau[4], 0.0);
+}
+
+TEST(ControllerParams, ValidationNamesTheField) {
+  ControllerParams p;
+  EXPECT_TRUE(p.validate().empty());
+  p.vmc.pitch.kp = -1;
+  p.force.friction_coefficient = std::nan("");
+  const auto errors = p.validate();
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].path, "control.vmc.kp_pitch");
+  EXPECT_EQ(errors[1].path, "control.force.friction_coefficient");
+}

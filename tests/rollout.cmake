@@ -1,0 +1,3 @@
+# Closed-loop locomotion (slow: several seconds of simulated walking each).
+pronk_add_test(test_locomotion SOURCES rollout/test_locomotion.cpp LIBS pronk_rollout)
+pronk_add_test(test_presets SOURCES rollout/test_presets.cpp LIBS pronk_rollout pronk_preset)

@@ -1,0 +1,103 @@
+// Closed-loop locomotion of the default walking trot: tracking, robustness to pushes,
+// an unperceived step and sensor noise, and determinism.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "rollout/metrics.h"
+
+using namespace pronk;
+using namespace pronk::rollout;
+
+namespace {
+
+const model::RobotModel& starleth() {
+  static const model::RobotModel m = model::RobotModel::load_default();
+  return m;
+}
+
+rollout::Setup walking_trot() {
+  rollout::Setup s;   // the defaults are starleth.md's walking trot
+  s.command.forward_end_mps = 0.25;
+  s.command.ramp_strides = 4;
+  return s;
+}
+
+// Runs `seconds` of gait, calling `disturb(sim)` before every step.
+template <class F>
+RolloutMetrics run(Simulation& sim, double seconds, F disturb) {
+  MetricsRecorder rec(sim);
+  const long steps = std::lround((sim.setup().simulation.settle_s + seconds) / sim.setup().simulation.time_step_s);
+  for (long i = 0; i < steps && !sim.fall().fell; ++i) {
+    disturb(sim);
+    sim.step();
+    rec.record(sim);
+  }
+  return rec.finish(sim, 1.0);
+}
+
+}  // namespace
+
+TEST(Locomotion, TrotSurvivesALateralPush) {
+  Simulation sim(starleth(), walking_trot());
+  double y_before = 0, vy_peak = 0;
+  const auto m = run(sim, 10.0, [&](Simulation& s) {
+    const double t = s.gait_time_s();
+    if (t < 4.0) y_before = s.state().base_pose.translation().y();
+    s.world().set_base_push(t >= 4.0 && t < 4.2 ? model::Vec3(0, 60, 0) : model::Vec3::Zero());
+    vy_peak = std::max(vy_peak, s.state().base_linear_velocity.y());
+  });
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_NEAR(m.seconds, 10.0, 0.01);
+  // The push really acted: 12 N s on 26.8 kg.
+  EXPECT_GT(vy_peak, 0.2);
+  EXPECT_GT(sim.state().base_pose.translation().y() - y_before, 0.02);
+}
+
+TEST(Locomotion, TrotWalksOverAnUnperceivedFiveCentimetreStep) {
+  Simulation sim(starleth(), walking_trot());
+  // A 5 cm high platform from 0.6 m ahead on, wide enough for both sides.
+  sim.world().add_terrain_box({model::Vec3(0.6 + 2.0, 0, 0.025), model::Vec3(2.0, 1.0, 0.025), 0.0, 0.8, false});
+  const auto m = run(sim, 10.0, [](Simulation&) {});
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_NEAR(m.seconds, 10.0, 0.01);
+  // It got up there: every foot is on the platform at the end.
+  for (const auto& f : sim.state().feet) EXPECT_GT(f.position.z(), 0.05 + 0.02);
+}
+
+TEST(Locomotion, TrotSurvivesSensorNoise) {
+  rollout::Setup s = walking_trot();
+  s.simulation.sensor = SensorNoise::robot_like();
+  s.simulation.seed = 7;
+  Simulation sim(starleth(), s);
+  const auto m = run(sim, 10.0, [](Simulation&) {});
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_GT(m.forward_distance_m, 1.0);
+}
+
+TEST(Locomotion, SameSetupAndSeedGiveBitIdenticalRollouts) {
+  rollout::Setup s = walking_trot();
+  s.simulation.sensor = SensorNoise::robot_like();
+  const auto a = run_rollout(starleth(), s, {3.0, true}).metrics;
+  const auto b = run_rollout(starleth(), s, {3.0, true}).metrics;
+  EXPECT_EQ(std::memcmp(&a.distance_m, &b.distance_m, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.effort.torque_squared, &b.effort.torque_squared, sizeof(double)), 0);
+  EXPECT_EQ(a.legs[2].touchdowns_s, b.legs[2].touchdowns_s);
+  // A different noise seed gives a different roll-out.
+  s.simulation.seed = 2;
+  const auto c = run_rollout(starleth(), s, {3.0, true}).metrics;
+  EXPECT_NE(a.effort.torque_squared, c.effort.torque_squared);
+}
+
+TEST(Locomotion, FallIsDetectedAndReported) {
+  Simulation sim(starleth(), walking_trot());
+  // 600 N sideways for 0.3 s: no controller recovers from 180 N s.
+  const auto m = run(sim, 5.0, [](Simulation& s) {
+    const double t = s.gait_time_s();
+    s.world().set_base_push(t >= 1.0 && t < 1.3 ? model::Vec3(0, 600, 0) : model::Vec3::Zero());
+  });
+  EXPECT_TRUE(m.fell);
+  EXPECT_FALSE(m.fall_reason.empty());
+  EXPECT_GT(m.fall_time_s, 1.0);
+  EXPECT_LT(m.seconds, 5.0);
+}

@@ -1,0 +1,62 @@
+// Every hand-tuned preset walks 20 s on flat ground without falling, and its measured
+// footfalls follow its APS pattern (issue 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "preset/preset.h"
+#include "rollout/metrics.h"
+
+using namespace pronk;
+
+namespace {
+
+const model::RobotModel& starleth() {
+  static const model::RobotModel m = model::RobotModel::load_default();
+  return m;
+}
+
+// Distance between two phases on the unit circle.
+double phase_distance(double a, double b) {
+  const double d = std::abs(a - b);
+  return std::min(d, 1.0 - d);
+}
+
+rollout::RolloutMetrics run_preset(const std::string& name) {
+  const auto p = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / (name + ".json"));
+  return rollout::run_rollout(starleth(), p.setup(), {20.0, true}).metrics;
+}
+
+class HandTunedPreset : public ::testing::TestWithParam<const char*> {};
+
+}  // namespace
+
+TEST_P(HandTunedPreset, Runs20SecondsAndMatchesItsGaitPattern) {
+  const auto m = run_preset(GetParam());
+  ASSERT_FALSE(m.fell) << GetParam() << ": " << m.fall_reason << " at " << m.fall_time_s << " s";
+  EXPECT_NEAR(m.seconds, 20.0, 1e-6);
+  for (int leg = 0; leg < 4; ++leg) {
+    const auto& f = m.legs[leg];
+    EXPECT_NEAR(f.duty_factor, f.planned_duty_factor, 0.1) << GetParam() << " " << model::kLegNames[leg];
+    EXPECT_LT(phase_distance(f.touchdown_lag, f.planned_touchdown_lag), 0.1)
+        << GetParam() << " " << model::kLegNames[leg] << " lag " << f.touchdown_lag;
+    EXPECT_GE(f.touchdowns_s.size(), 4u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, HandTunedPreset, ::testing::Values("static_walk", "walking_trot", "running_trot"));
+
+TEST(Presets, WalkingTrotTracksTheCommandedSpeed) {
+  const auto m = run_preset("walking_trot");
+  ASSERT_FALSE(m.fell);
+  EXPECT_NEAR(m.steady_command_mps, 0.25, 1e-9);
+  EXPECT_NEAR(m.steady_speed_mps, 0.25, 0.25 * 0.25);
+}
+
+TEST(Presets, RunningTrotHasFlightPhases) {
+  const auto m = run_preset("running_trot");
+  ASSERT_FALSE(m.fell);
+  // Planned: two flight phases of (0.5 - 0.42) of a cycle each; measured well above zero.
+  EXPECT_GT(m.flight_fraction, 0.05);
+  EXPECT_NEAR(m.steady_speed_mps, 0.25, 0.25 * 0.25);
+}
