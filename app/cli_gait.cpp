@@ -57,7 +57,7 @@ void print_text(const gait::ApsParams& a, const std::string& source) {
   const gait::GaitClass c = gait::classify(a);
   const gait::GaitFigures f = gait::gait_figures(a);
   const auto intervals = gait::stance_intervals(a);
-  std::printf("gait       %s (%s)\n", std::string(gait::class_label(c)).c_str(),
+  std::printf("gait       %s, %s\n", std::string(gait::class_label(c)).c_str(),
               gait::is_symmetrical(a) ? "symmetrical" : "asymmetrical");
   std::printf("from       %s\n", source.c_str());
   std::printf("cycle      D_f %.3f s   D_h %.3f s%s\n", a.cycle_fore_s, a.cycle_hind_s,
@@ -67,7 +67,7 @@ void print_text(const gait::ApsParams& a, const std::string& source) {
   std::printf("flight     %.3f of the time, %g flight phases per cycle%s\n", f.flight_fraction,
               f.flight_phases_per_cycle, a.steady() ? "" : " (mean of 100 fore cycles)");
   std::printf("in stance  %d to %d legs\n", f.min_legs_in_stance, f.max_legs_in_stance);
-  std::printf("\nstance bars (fractions of the %s cycle)\n", a.steady() ? "" : "leg's");
+  std::printf("\nstance bars (fractions of %s)\n", a.steady() ? "the cycle" : "each pair's own cycle");
   for (int leg = 0; leg < gait::kNumLegs; ++leg) {
     std::string bars;
     for (const auto& iv : intervals[leg]) {

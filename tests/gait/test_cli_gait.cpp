@@ -86,7 +86,7 @@ TEST(CliGait, BuiltinPatternsAndWrappedBars) {
   EXPECT_EQ(j["legs"]["RH"]["stance"].size(), 2u);   // wraps past the cycle end
   r = pronk("gait --pattern rotary_gallop");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("rotary gallop (asymmetrical)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gait       rotary gallop, asymmetrical"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  LF  ###"), std::string::npos) << r.out;
 }
 
