@@ -6,6 +6,7 @@ add_executable(pronk
   main.cpp
   cli_info.cpp
   cli_eval.cpp
+  cli_optimize.cpp
   cli_gait.cpp
 )
 target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

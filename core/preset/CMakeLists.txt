@@ -7,4 +7,4 @@ add_library(pronk_preset STATIC
   optimization_section.cpp
 )
 target_include_directories(pronk_preset PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(pronk_preset PUBLIC pronk_gait pronk_motion pronk_control pronk_rollout pronk_optimize nlohmann_json::nlohmann_json)
+target_link_libraries(pronk_preset PUBLIC pronk_gait pronk_motion pronk_control pronk_rollout pronk_optimize pronk_io nlohmann_json::nlohmann_json)

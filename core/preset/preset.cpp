@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "io/atomic_file.h"
 #include "preset/optimization_section.h"
 #include "preset/sections.h"
 
@@ -155,25 +156,13 @@ std::string to_json_text(const Preset& p) {
 void save(const Preset& p, const std::filesystem::path& path) {
   const std::string source = path.string();
   if (auto errors = p.validate(); !errors.empty()) throw PresetError(source, std::move(errors));
-  const std::string text = to_json_text(p);
-  // The temporary lives next to the target so that the rename stays on one file system.
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) fail(source, std::string("cannot be written: ") + std::strerror(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                       ::fsync(::fileno(f)) == 0;
-  const int write_errno = errno;
-  std::error_code ec;
-  if (std::fclose(f) != 0 || !written) {
-    std::filesystem::remove(tmp, ec);
-    fail(source, std::string("cannot be written: ") + std::strerror(write_errno));
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    std::filesystem::remove(tmp, ec);
-    fail(source, "cannot be written: " + why);
+  try {
+    io::write_file_atomically(path, to_json_text(p));
+  } catch (const io::IoError& e) {
+    // The message starts with the path, which PresetError puts in front already.
+    std::string why = e.what();
+    if (why.rfind(source + " ", 0) == 0) why.erase(0, source.size() + 1);
+    fail(source, why);
   }
 }
 

@@ -1,0 +1,263 @@
+// `pronk optimize --preset P [--free NAME[=LO,HI]...] [--evals N] [--threads K] [--seed S]
+//                 [--out P2.json] [--history H.csv] [--resume CHECKPOINT]`
+// CMA-ES on the preset's free parameters (Section III), headless: a progress line per
+// generation, a checkpoint after each, the history of every roll-out as CSV (Fig. 4),
+// and the best preset written at the end or when Ctrl-C stops the run.
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "io/atomic_file.h"
+#include "optimize/gait_optimizer.h"
+#include "preset/preset.h"
+
+namespace pronk::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) { g_stop = true; }
+
+struct OptimizeOptions {
+  std::string preset;
+  std::vector<std::string> free;
+  int evals = 0;
+  int threads = 0;
+  long long seed = -1;
+  double seconds = 0;
+  std::string out;
+  std::string history;
+  std::string resume;
+  std::string checkpoint;
+  bool quiet = false;
+};
+
+std::string iso_date_utc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  return buf;
+}
+
+// "--free NAME" or "--free NAME=LO,HI": parsed into the preset's free set.
+bool parse_free(const std::string& arg, const optimize::ParamSpace& space, optimize::FreeParam& out,
+                std::string& error) {
+  const auto eq = arg.find('=');
+  out.name = arg.substr(0, eq);
+  if (!space.contains(out.name)) {
+    error = "--free " + out.name + " is not a parameter of the preset (names look like gait.duty_fore; see pronk optimize --list)";
+    return false;
+  }
+  const auto& e = space.entry(out.name);
+  out.lower = e.lower;
+  out.upper = e.upper;
+  if (eq == std::string::npos) return true;
+  const std::string bounds = arg.substr(eq + 1);
+  char* end = nullptr;
+  out.lower = std::strtod(bounds.c_str(), &end);
+  if (*end != ',') {
+    error = "--free " + arg + ": expected NAME=LOWER,UPPER";
+    return false;
+  }
+  const char* rest = end + 1;
+  out.upper = std::strtod(rest, &end);
+  if (end == rest || *end != '\0') {
+    error = "--free " + arg + ": expected NAME=LOWER,UPPER";
+    return false;
+  }
+  return true;
+}
+
+// The history CSV: one row per roll-out with every cost term and free parameter.
+class HistoryWriter {
+ public:
+  HistoryWriter(const std::string& path, const optimize::GaitOptimizer& opt, bool append) : path_(path) {
+    if (path.empty()) return;
+    file_.open(path, append ? std::ios::app : std::ios::trunc);
+    if (!file_) throw io::IoError(path + " cannot be written");
+    if (!append) {
+      file_ << "evaluation,generation,stage,cost,fell,flight_fraction,mean_speed_mps";
+      for (const auto& [name, v] : optimize::rollout_cost({}, 1.0, {}, {}).terms) file_ << ",term." << name;
+      for (const auto& name : opt.space().free_names()) file_ << "," << name;
+      file_ << "\n";
+    }
+  }
+  void write(const std::vector<optimize::RolloutRecord>& all, std::size_t from) {
+    if (!file_) return;
+    char buf[64];
+    for (std::size_t i = from; i < all.size(); ++i) {
+      const auto& r = all[i];
+      file_ << r.evaluation << "," << r.generation << "," << r.stage << ",";
+      std::snprintf(buf, sizeof buf, "%.10g,%d,%.6g,%.6g", r.cost.total, r.fell ? 1 : 0, r.flight_fraction,
+                    r.mean_speed_mps);
+      file_ << buf;
+      for (const auto& [name, v] : r.cost.terms) {
+        std::snprintf(buf, sizeof buf, ",%.8g", v);
+        file_ << buf;
+      }
+      for (Eigen::Index k = 0; k < r.x.size(); ++k) {
+        std::snprintf(buf, sizeof buf, ",%.10g", r.x[k]);
+        file_ << buf;
+      }
+      file_ << "\n";
+    }
+    file_.flush();
+  }
+
+ private:
+  std::string path_;
+  std::ofstream file_;
+};
+
+int run_optimize(const OptimizeOptions& opt) {
+  preset::Preset start;
+  try {
+    start = preset::load(opt.preset);
+  } catch (const preset::PresetError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
+  optimize::OptimizationSettings settings = start.optimization;
+  {
+    const optimize::ParamSpace space(start.setup());
+    if (!opt.free.empty()) {
+      settings.free.clear();
+      for (const auto& arg : opt.free) {
+        optimize::FreeParam f;
+        std::string error;
+        if (!parse_free(arg, space, f, error)) {
+          std::fprintf(stderr, "pronk optimize: %s\n", error.c_str());
+          return 1;
+        }
+        settings.free.push_back(f);
+      }
+    }
+  }
+  if (settings.free.empty()) {
+    std::fprintf(stderr, "pronk optimize: %s has no free parameters: give --free NAME or an optimization.free section\n",
+                 opt.preset.c_str());
+    return 1;
+  }
+  if (opt.evals != 0) settings.evaluations = opt.evals;
+  if (opt.seed >= 0) settings.seed = static_cast<double>(opt.seed);
+  if (opt.seconds != 0) settings.rollout_seconds = opt.seconds;
+  if (auto errors = settings.validate(); !errors.empty()) {
+    std::fprintf(stderr, "pronk optimize: %s\n", param::join_messages(errors).c_str());
+    return 1;
+  }
+  const std::string out = opt.out.empty() ? "optimized.json" : opt.out;
+  const std::string checkpoint = opt.checkpoint.empty() ? out + ".checkpoint.json" : opt.checkpoint;
+  try {
+    io::check_writable(out);
+    io::check_writable(checkpoint);
+    if (!opt.history.empty()) io::check_writable(opt.history);
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
+
+  const model::RobotModel robot = model::RobotModel::load_default();
+  std::unique_ptr<optimize::GaitOptimizer> optimizer;
+  try {
+    optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads);
+    if (!opt.resume.empty()) {
+      std::ifstream in(opt.resume);
+      if (!in) {
+        std::fprintf(stderr, "pronk optimize: --resume %s: cannot read the checkpoint\n", opt.resume.c_str());
+        return 1;
+      }
+      optimizer->restore(nlohmann::json::parse(in));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
+
+  const auto& names = optimizer->space().free_names();
+  const double start_cost = optimizer->start_cost().total;
+  if (!opt.quiet) {
+    std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %d threads, seed %.0f\n", names.size(),
+                opt.preset.c_str(), settings.evaluations, settings.rollout_seconds,
+                optimize::Evaluator(opt.threads).threads(), settings.seed);
+    std::printf("start cost %.5g\n", start_cost);
+  }
+  HistoryWriter history(opt.history, *optimizer, !opt.resume.empty());
+
+  g_stop = false;
+  auto previous = std::signal(SIGINT, on_sigint);
+  std::size_t written = 0;
+  while (!optimizer->finished() && !g_stop) {
+    const auto r = optimizer->step();
+    history.write(optimizer->history(), written);
+    written = optimizer->history().size();
+    io::write_file_atomically(checkpoint, optimizer->save().dump());
+    if (!opt.quiet) {
+      std::printf("gen %4d  evals %5d/%d  best %10.5g  median %10.5g  ok %3.0f%%  sigma %.3g  %.1f evals/s  ETA %s",
+                  r.generation, r.evaluations, r.budget, r.best_cost, r.median_cost, 100 * r.success_fraction, r.sigma,
+                  r.evaluations_per_s, duration(r.eta_s).c_str());
+      if (!settings.curriculum.empty()) std::printf("  stage %d/%zu", r.stage + 1, settings.curriculum.size());
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+  }
+  std::signal(SIGINT, previous);
+
+  preset::Preset best = start;
+  best.set_setup(optimizer->best_setup());
+  best.optimization = settings;
+  best.description = "Optimized by pronk optimize from " + opt.preset + (start.description.empty() ? "" : ": " + start.description);
+  best.provenance = optimize::Provenance{opt.preset, optimizer->last_report().evaluations, optimizer->best_cost(),
+                                         start_cost, iso_date_utc(), PRONK_VERSION};
+  try {
+    preset::save(best, out);
+  } catch (const preset::PresetError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
+  if (!opt.quiet)
+    std::printf("%s after %d roll-outs: best cost %.5g (start %.5g); wrote %s\n",
+                g_stop ? "stopped by Ctrl-C" : "finished", optimizer->last_report().evaluations, optimizer->best_cost(),
+                start_cost, out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_optimize_command(CLI::App& app) {
+  auto opt = std::make_shared<OptimizeOptions>();
+  auto* cmd = app.add_subcommand("optimize", "Tune a preset's free parameters with CMA-ES (headless)");
+  cmd->add_option("--preset", opt->preset, "Start preset (presets/*.json)")->required();
+  cmd->add_option("--free", opt->free, "Free parameter NAME or NAME=LOWER,UPPER (repeatable; replaces the preset's set)");
+  cmd->add_option("--evals", opt->evals, "Roll-out budget (default: the preset's, else 1000)");
+  cmd->add_option("--threads", opt->threads, "Parallel roll-outs (default: all cores)");
+  cmd->add_option("--seed", opt->seed, "CMA-ES seed (default: the preset's)");
+  cmd->add_option("--seconds", opt->seconds, "Seconds of gait per roll-out (default: the preset's)");
+  cmd->add_option("--out", opt->out, "Where to write the best preset (default optimized.json)");
+  cmd->add_option("--history", opt->history, "CSV of every roll-out's cost, terms and parameters");
+  cmd->add_option("--checkpoint", opt->checkpoint, "Checkpoint written after each generation (default OUT.checkpoint.json)");
+  cmd->add_option("--resume", opt->resume, "Continue from a checkpoint");
+  cmd->add_flag("--quiet", opt->quiet, "No progress lines");
+  cmd->callback([opt] { set_exit_status(run_optimize(*opt)); });
+}
+
+}  // namespace pronk::app
