@@ -8,8 +8,11 @@ add_executable(pronk
   cli_eval.cpp
   cli_optimize.cpp
   cli_gait.cpp
+  cli_render.cpp
+  render_source.cpp
 )
 target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pronk PRIVATE pronk_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pronk PRIVATE pronk_render)
 target_compile_definitions(pronk PRIVATE PRONK_VERSION="${PROJECT_VERSION}"
                                          PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")

@@ -10,6 +10,7 @@ int exit_status();
 
 void add_info_command(CLI::App& app);
 void add_gait_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 

@@ -1,0 +1,73 @@
+#include "render/offscreen_context.h"
+
+// glad first: it provides the GL types and GLAPI, and keeps osmesa.h from pulling in GL/gl.h.
+#include <glad/gl.h>
+#include <GL/osmesa.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "render/gl_loader.h"
+
+namespace pronk::render {
+
+struct OffscreenContext::Impl {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer;  // RGBA, the context's default framebuffer
+  std::vector<unsigned char> rgba;    // read-back scratch
+};
+
+OffscreenContext::OffscreenContext(int width, int height)
+    : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
+  if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize)
+    throw RenderError("frame size " + std::to_string(width) + "x" + std::to_string(height) +
+                      " is outside 1.." + std::to_string(kMaxSize) + " pixels per side");
+  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS, 24,
+                         OSMESA_STENCIL_BITS, 8,
+                         OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                         OSMESA_CONTEXT_MINOR_VERSION, 3,
+                         0};
+  impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl_->context) throw RenderError("OSMesa could not create an OpenGL 3.3 core context");
+  impl_->buffer.resize(static_cast<std::size_t>(width) * height * 4);
+  make_current();
+  load_gl(reinterpret_cast<GetProcAddress>(&OSMesaGetProcAddress));
+}
+
+OffscreenContext::~OffscreenContext() {
+  if (impl_->context) OSMesaDestroyContext(impl_->context);
+}
+
+void OffscreenContext::make_current() {
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw RenderError("OSMesa could not make its context current");
+}
+
+Image OffscreenContext::read_pixels() {
+  Image image(width_, height_);
+  read_pixels(image);
+  return image;
+}
+
+void OffscreenContext::read_pixels(Image& out) {
+  if (out.width != width_ || out.height != height_) out = Image(width_, height_);
+  // RGBA is the buffer's own format, the cheapest to read; GL's rows are bottom-up.
+  impl_->rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, impl_->rgba.data());
+  for (int y = 0; y < height_; ++y) {
+    const unsigned char* src = &impl_->rgba[static_cast<std::size_t>(height_ - 1 - y) * width_ * 4];
+    unsigned char* dst = out.pixel(0, y);
+    for (int x = 0; x < width_; ++x) {
+      dst[3 * x + 0] = src[4 * x + 0];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+}
+
+}  // namespace pronk::render

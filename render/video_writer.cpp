@@ -1,0 +1,228 @@
+#include "render/video_writer.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "render/atomic_file.h"
+#include "render/ffmpeg_error.h"
+
+namespace pronk::render {
+
+struct VideoWriter::Impl {
+  VideoSettings settings;
+  std::unique_ptr<AtomicFile> file;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  bool header_written = false, finished = false;
+  int frames = 0;  // encoded (worker thread)
+  int added = 0;   // handed to add_frame (caller's thread)
+
+  // Encoding runs on its own thread, a frame or two behind the renderer, so that x264
+  // and llvmpipe share the cores instead of taking turns. Frames reach the encoder in
+  // the order they were added, so the file does not depend on the timing.
+  static constexpr std::size_t kQueueDepth = 2;
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<Image> queue;      // waiting to be encoded
+  std::vector<Image> spare;     // encoded, their memory reused for the next frames
+  bool closing = false;
+  std::exception_ptr error;     // the worker's failure, rethrown to the caller
+
+  void run() {
+    while (true) {
+      Image img;
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || closing; });
+        if (queue.empty()) return;
+        img = std::move(queue.front());
+        queue.pop_front();
+      }
+      try {
+        encode_image(img);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        error = std::current_exception();
+        queue.clear();
+        closing = true;
+        changed.notify_all();
+        return;
+      }
+      std::lock_guard lock(mutex);
+      spare.push_back(std::move(img));
+      changed.notify_all();
+    }
+  }
+
+  void stop_worker() {
+    {
+      std::lock_guard lock(mutex);
+      closing = true;
+    }
+    changed.notify_all();
+    if (worker.joinable()) worker.join();
+  }
+
+  void encode_image(const Image& image) {
+    int rc = av_frame_make_writable(frame);
+    if (rc < 0) throw RenderError("could not reuse the video frame: " + av_error_text(rc));
+    const std::uint8_t* src[1] = {image.rgb.data()};
+    const int stride[1] = {image.width * 3};
+    sws_scale(sws, src, stride, 0, image.height, frame->data, frame->linesize);
+    frame->pts = frames++;
+    encode(frame);
+  }
+
+  ~Impl() {
+    stop_worker();
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format) {
+      if (format->pb) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+  }
+
+  // Sends a frame (or nullptr to flush) and writes every packet the encoder returns.
+  void encode(AVFrame* f) {
+    int rc = avcodec_send_frame(codec, f);
+    if (rc < 0) throw RenderError("the H.264 encoder refused a frame: " + av_error_text(rc));
+    while (true) {
+      rc = avcodec_receive_packet(codec, packet);
+      if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
+      if (rc < 0) throw RenderError("H.264 encoding failed: " + av_error_text(rc));
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      rc = av_interleaved_write_frame(format, packet);
+      if (rc < 0) throw RenderError("could not write to " + file->final_path().string() + ": " + av_error_text(rc));
+    }
+  }
+};
+
+VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.settings = settings;
+  if (settings.width < 2 || settings.height < 2 || settings.width % 2 || settings.height % 2)
+    throw RenderError("video size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                      " must be positive and even in both directions (H.264 yuv420p)");
+  if (settings.fps < 1 || settings.fps > 240)
+    throw RenderError("video frame rate " + std::to_string(settings.fps) + " is outside 1..240");
+  check_writable(path);
+  d.file = std::make_unique<AtomicFile>(path);
+  const std::string temp = d.file->temp_path().string();
+  // libav* report to stderr by default; errors still arrive here as return codes.
+  av_log_set_level(AV_LOG_ERROR);
+
+  // The temporary name has no .mp4 ending, so the container is named explicitly.
+  int rc = avformat_alloc_output_context2(&d.format, nullptr, "mp4", temp.c_str());
+  if (rc < 0 || !d.format) throw RenderError("libavformat has no MP4 muxer: " + av_error_text(rc));
+  const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
+  if (!encoder) encoder = avcodec_find_encoder(AV_CODEC_ID_H264);
+  if (!encoder) throw RenderError("libavcodec has no H.264 encoder (libx264)");
+  d.stream = avformat_new_stream(d.format, nullptr);
+  d.codec = avcodec_alloc_context3(encoder);
+  if (!d.stream || !d.codec) throw RenderError("out of memory setting up the video encoder");
+  d.codec->width = settings.width;
+  d.codec->height = settings.height;
+  d.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  d.codec->time_base = AVRational{1, settings.fps};
+  d.codec->framerate = AVRational{settings.fps, 1};
+  d.codec->gop_size = 2 * settings.fps;
+  // swscale's RGB to YUV uses BT.601 limited range; say so, so players convert back alike.
+  d.codec->colorspace = AVCOL_SPC_SMPTE170M;
+  d.codec->color_primaries = AVCOL_PRI_SMPTE170M;
+  d.codec->color_trc = AVCOL_TRC_SMPTE170M;
+  d.codec->color_range = AVCOL_RANGE_MPEG;
+  if (d.format->oformat->flags & AVFMT_GLOBALHEADER) d.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(d.codec->priv_data, "preset", settings.preset.c_str(), 0);
+  av_opt_set(d.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
+  rc = avcodec_open2(d.codec, encoder, nullptr);
+  if (rc < 0) throw RenderError("could not open the H.264 encoder: " + av_error_text(rc));
+  rc = avcodec_parameters_from_context(d.stream->codecpar, d.codec);
+  if (rc < 0) throw RenderError("could not set the video stream parameters: " + av_error_text(rc));
+  d.stream->time_base = d.codec->time_base;
+  d.stream->avg_frame_rate = d.codec->framerate;
+
+  rc = avio_open(&d.format->pb, temp.c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) throw RenderError("cannot write " + path.string() + ": " + av_error_text(rc));
+  AVDictionary* opts = nullptr;
+  // The index at the front lets a browser start playing before the whole file arrived.
+  av_dict_set(&opts, "movflags", "+faststart", 0);
+  rc = avformat_write_header(d.format, &opts);
+  av_dict_free(&opts);
+  if (rc < 0) throw RenderError("could not start the MP4 file " + path.string() + ": " + av_error_text(rc));
+  d.header_written = true;
+
+  d.frame = av_frame_alloc();
+  d.packet = av_packet_alloc();
+  if (!d.frame || !d.packet) throw RenderError("out of memory setting up the video encoder");
+  d.frame->format = AV_PIX_FMT_YUV420P;
+  d.frame->width = settings.width;
+  d.frame->height = settings.height;
+  rc = av_frame_get_buffer(d.frame, 0);
+  if (rc < 0) throw RenderError("could not allocate a video frame: " + av_error_text(rc));
+  d.sws = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24, settings.width, settings.height,
+                         AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (!d.sws) throw RenderError("libswscale cannot convert RGB to yuv420p");
+  d.worker = std::thread([&d] { d.run(); });
+}
+
+VideoWriter::~VideoWriter() = default;
+
+int VideoWriter::frames_written() const { return impl_->added; }
+
+void VideoWriter::add_frame(const Image& image) {
+  Impl& d = *impl_;
+  if (d.finished) throw RenderError("a frame was added to a finished video");
+  if (image.width != d.settings.width || image.height != d.settings.height)
+    throw RenderError("a frame of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                      " was added to a video of " + std::to_string(d.settings.width) + "x" +
+                      std::to_string(d.settings.height));
+  std::unique_lock lock(d.mutex);
+  d.changed.wait(lock, [&] { return d.queue.size() < Impl::kQueueDepth || d.error; });
+  if (d.error) std::rethrow_exception(d.error);
+  Image copy;
+  if (!d.spare.empty()) {
+    copy = std::move(d.spare.back());
+    d.spare.pop_back();
+  }
+  copy.width = image.width;
+  copy.height = image.height;
+  copy.rgb.assign(image.rgb.begin(), image.rgb.end());
+  d.queue.push_back(std::move(copy));
+  ++d.added;
+  d.changed.notify_all();
+}
+
+void VideoWriter::finish() {
+  Impl& d = *impl_;
+  if (d.finished) return;
+  d.stop_worker();
+  if (d.error) std::rethrow_exception(d.error);
+  d.encode(nullptr);
+  const int rc = av_write_trailer(d.format);
+  if (rc < 0) throw RenderError("could not finish the MP4 file " + d.file->final_path().string() + ": " + av_error_text(rc));
+  avio_closep(&d.format->pb);
+  d.file->commit();
+  d.finished = true;
+}
+
+}  // namespace pronk::render
