@@ -43,7 +43,8 @@ struct ApsParams {
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range cycle = param::positive(0.2, 3.0);
-    const param::Range duty = param::with_typical(param::open(0.0, 1.0), 0.1, 0.9);
+    // A duty factor of 1 keeps the pair on the ground for the whole cycle: standing.
+    const param::Range duty = param::with_typical(param::open_closed(0.0, 1.0), 0.1, 0.9);
     const param::Range lag = param::closed(0.0, 1.0);
     f(std::string_view("cycle_fore_s"), s.cycle_fore_s, cycle);
     f(std::string_view("cycle_hind_s"), s.cycle_hind_s, cycle);

@@ -17,6 +17,7 @@ bool is_symmetrical(const ApsParams& a, double tol) {
 }
 
 GaitClass classify(const ApsParams& a, double tol) {
+  if (a.duty_fore >= 1.0 && a.duty_hind >= 1.0) return GaitClass::Stand;
   if (!a.steady()) return GaitClass::Other;
   const auto near = [tol](double lag, double value) { return lag_distance(lag, value) <= tol; };
   if (is_symmetrical(a, tol)) {
@@ -39,6 +40,7 @@ GaitClass classify(const ApsParams& a, double tol) {
 
 std::string_view class_name(GaitClass c) {
   switch (c) {
+    case GaitClass::Stand: return "stand";
     case GaitClass::StaticWalkLateral: return "static_walk_lateral";
     case GaitClass::StaticWalkDiagonal: return "static_walk_diagonal";
     case GaitClass::Trot: return "trot";
@@ -55,6 +57,7 @@ std::string_view class_name(GaitClass c) {
 
 std::string_view class_label(GaitClass c) {
   switch (c) {
+    case GaitClass::Stand: return "stand";
     case GaitClass::StaticWalkLateral: return "static walk (lateral sequence)";
     case GaitClass::StaticWalkDiagonal: return "static walk (diagonal sequence)";
     case GaitClass::Trot: return "trot";

@@ -22,6 +22,7 @@
 namespace pronk::gait {
 
 enum class GaitClass {
+  Stand,   // duty factors of 1: every leg always in stance
   StaticWalkLateral,
   StaticWalkDiagonal,
   Trot,

@@ -13,7 +13,9 @@ constexpr ApsParams steady(double cycle_s, double duty, double lag_fore, double 
 // Where starleth.md gives no cycle or duty factor (the paper lets the optimizer find them),
 // the values are plain starting points: a duty factor below 50 % for the running gaits,
 // so that they have flight phases, and cycles near the trot's.
-constexpr std::array<Pattern, 10> kPatterns = {{
+constexpr std::array<Pattern, 11> kPatterns = {{
+    {"stand", "all four legs in stance (duty factors 1): the controller holds the body still",
+     steady(0.8, 1.0, 0.5, 0.5, 0.5)},
     {"static_walk_lateral", "starleth.md static lateral walk: T 3 s, duty 0.77, FL = HL 0.5, PL 0.75",
      steady(3.0, 0.77, 0.5, 0.75, 0.5)},
     {"static_walk_diagonal", "the lateral walk with PL 0.25 (< 50 %: diagonal sequence)",

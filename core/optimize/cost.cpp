@@ -50,6 +50,16 @@ CostBreakdown rollout_cost(const rollout::RolloutMetrics& m, double planned_seco
   add("stride_reward", w.stride_reward, -m.mean_stride_s);
   add("flight_reward", w.flight_reward, -m.flight_fraction);
   add("speed_tracking", w.speed_tracking, m.speed_tracking_error);
+  double footfall_error = 0.0;
+  for (const auto& f : m.legs) {
+    const double d = std::abs(f.touchdown_lag - f.planned_touchdown_lag);
+    const double lag_error = std::min(d, 1.0 - d);   // on the unit circle
+    footfall_error += (f.duty_factor - f.planned_duty_factor) * (f.duty_factor - f.planned_duty_factor) +
+                      lag_error * lag_error;
+    // A leg that never touched down has no lag to compare: count it as half a cycle off.
+    if (f.touchdowns_s.empty()) footfall_error += 0.25;
+  }
+  add("footfall", w.footfall, footfall_error);
   return c;
 }
 

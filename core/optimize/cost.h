@@ -34,6 +34,10 @@ struct CostWeights {
   double stride_reward = 0.0;         // minus the measured mean stride duration [s]
   double flight_reward = 0.0;         // minus the flight fraction
   double speed_tracking = 10.0;       // mean squared forward speed error [m^2/s^2]
+  // Footfalls measured from contacts against the APS pattern: sum over legs of the squared
+  // duty-factor error and the squared touch-down lag error (fractions of a cycle), so an
+  // optimized gait stays the gait its diagram says.
+  double footfall = 0.0;
   bool operator==(const CostWeights&) const = default;
 
   template <class F>
@@ -64,6 +68,7 @@ struct CostWeights {
     f(std::string_view("stride_reward"), s.stride_reward, w);
     f(std::string_view("flight_reward"), s.flight_reward, w);
     f(std::string_view("speed_tracking"), s.speed_tracking, w);
+    f(std::string_view("footfall"), s.footfall, w);
   }
 };
 

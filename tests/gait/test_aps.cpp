@@ -35,15 +35,18 @@ TEST(ApsValidate, DurationsMustBePositive) {
   EXPECT_EQ(only_error(a, "gait.cycle_hind_s"), "gait.cycle_hind_s is -0.5, expected a value > 0");
 }
 
-TEST(ApsValidate, DutyFactorsAreOpenUnitInterval) {
-  for (double bad : {0.0, 1.0, -0.1, 1.5}) {
+TEST(ApsValidate, DutyFactorsAreInZeroToOneAndOneMeansStanding) {
+  for (double bad : {0.0, -0.1, 1.5, 1.0000001}) {
     ApsParams a;
     a.duty_fore = bad;
-    EXPECT_NE(only_error(a, "gait.duty_fore").find("expected a value in (0, 1)"), std::string::npos);
+    EXPECT_NE(only_error(a, "gait.duty_fore").find("expected a value in (0, 1]"), std::string::npos);
     a = {};
     a.duty_hind = bad;
-    EXPECT_NE(only_error(a, "gait.duty_hind").find("(0, 1)"), std::string::npos);
+    EXPECT_NE(only_error(a, "gait.duty_hind").find("(0, 1]"), std::string::npos);
   }
+  ApsParams stand;
+  stand.duty_fore = stand.duty_hind = 1.0;
+  EXPECT_TRUE(stand.validate().empty());
 }
 
 TEST(ApsValidate, LagsAreClosedUnitIntervalSoAPaceIsAccepted) {

@@ -29,6 +29,7 @@ double touchdown_phase(const ApsParams& a, int leg) {
 
 TEST(Classify, EveryBuiltinPatternIsItsGait) {
   const std::map<std::string, GaitClass> expected = {
+      {"stand", GaitClass::Stand},
       {"static_walk_lateral", GaitClass::StaticWalkLateral},
       {"static_walk_diagonal", GaitClass::StaticWalkDiagonal},
       {"trot", GaitClass::Trot},
@@ -49,7 +50,7 @@ TEST(Classify, EveryBuiltinPatternIsItsGait) {
   // Every class but "other" has a built-in pattern.
   std::map<GaitClass, int> seen;
   for (const auto& p : builtin_patterns()) ++seen[classify(p.aps)];
-  EXPECT_EQ(seen.size(), 9u);
+  EXPECT_EQ(seen.size(), 10u);
 }
 
 TEST(Classify, SymmetryAndNames) {

@@ -103,7 +103,7 @@ TEST(CliGait, InvalidApsValuesNameEachFieldAndExit1) {
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_hind_s is -1, expected a value > 0\n" +
-                       "pronk gait: " + file + ": gait.duty_fore is 1.2, expected a value in (0, 1)\n" +
+                       "pronk gait: " + file + ": gait.duty_fore is 1.2, expected a value in (0, 1]\n" +
                        "pronk gait: " + file + ": gait.lag_pair is 1.5, expected a value in [0, 1]\n");
 }
 

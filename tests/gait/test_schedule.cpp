@@ -180,7 +180,7 @@ TEST(GaitClock, RejectsInvalidParametersAndKeepsTheOld) {
   ApsParams a;
   GaitClock clock(a);
   ApsParams bad = a;
-  bad.duty_fore = 1.0;
+  bad.duty_fore = 1.5;
   EXPECT_THROW(clock.set_params(bad), std::invalid_argument);
   EXPECT_EQ(clock.params(), a);
   EXPECT_THROW(GaitClock{bad}, std::invalid_argument);

@@ -118,7 +118,7 @@ TEST(Preset, MissingRequiredFields) {
   EXPECT_EQ(errors_of(R"({"schema": 1})"), std::vector<std::string>{"gait is missing, expected the \"gait\" section"});
   const auto e = errors_of(R"({"schema": 1, "gait": {"cycle_fore_s": 0.8, "cycle_hind_s": 0.8, "duty_fore": 0.5,
                                                      "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
-  EXPECT_EQ(e, std::vector<std::string>{"gait.duty_hind is missing, expected a number in (0, 1)"});
+  EXPECT_EQ(e, std::vector<std::string>{"gait.duty_hind is missing, expected a number in (0, 1]"});
 }
 
 TEST(Preset, WrongTypes) {
@@ -126,7 +126,7 @@ TEST(Preset, WrongTypes) {
                      "duty_hind": true, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": null}})");
   EXPECT_EQ(e, (std::vector<std::string>{
                    "gait.cycle_fore_s is a string (\"fast\"), expected a number in > 0",
-                   "gait.duty_hind is true, expected a number in (0, 1)",
+                   "gait.duty_hind is true, expected a number in (0, 1]",
                    "gait.lag_hind is null, expected a number in [0, 1]",
                }));
   e = errors_of(with_gait(R"("motion": {"foot_offset_x_m": 0.1, "hip_height_fore_knots": [0, "a", 0]})"));
@@ -146,7 +146,7 @@ TEST(Preset, OutOfRangeFieldsAreAllReported) {
                      "motion": {"swing_apex_m": 0.5, "com_weight_min": 0}})");
   EXPECT_EQ(e, (std::vector<std::string>{
                    "gait.cycle_hind_s is 0, expected a value > 0",
-                   "gait.duty_fore is 1.2, expected a value in (0, 1)",
+                   "gait.duty_fore is 1.2, expected a value in (0, 1]",
                    "motion.swing_apex_m is 0.5, expected a value in [0, 0.3]",
                    "motion.com_weight_min is 0, expected a value in (0, 1]",
                }));

@@ -38,6 +38,29 @@ RolloutMetrics run(Simulation& sim, double seconds, F disturb) {
 
 }  // namespace
 
+TEST(Locomotion, StandsTwentySecondsAtTheDesiredHeightWithoutDrifting) {
+  rollout::Setup s;
+  s.gait.duty_fore = s.gait.duty_hind = 1.0;   // stand
+  Simulation sim(starleth(), s);
+  const double desired = s.motion.hip_height_fore_m;   // hips at the base origin
+  model::Vec3 start = model::Vec3::Zero();
+  double worst_height_error = 0, worst_drift = 0;
+  const auto m = run(sim, 22.0, [&](Simulation& x) {
+    const double t = x.gait_time_s();
+    const model::Vec3 p = x.state().base_pose.translation();
+    if (t < 2.0) {
+      start = p;   // two seconds to rise from the settle pose
+      return;
+    }
+    worst_height_error = std::max(worst_height_error, std::abs(p.z() - desired));
+    worst_drift = std::max(worst_drift, (p - start).head<2>().norm());
+  });
+  ASSERT_FALSE(m.fell) << m.fall_reason;
+  EXPECT_LT(worst_height_error, 0.01);
+  EXPECT_LT(worst_drift, 0.02);
+  for (const auto& f : sim.state().feet) EXPECT_TRUE(f.contact);
+}
+
 TEST(Locomotion, TrotSurvivesALateralPush) {
   Simulation sim(starleth(), walking_trot());
   double y_before = 0, vy_peak = 0;
