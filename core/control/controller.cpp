@@ -48,6 +48,7 @@ Controller::Controller(const model::RobotModel& model, const gait::ApsParams& ga
 void Controller::reset() {
   motion_.reset();
   contact_.reset();
+  joined_.fill(false);
   tick_ = {};
 }
 
@@ -76,7 +77,9 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
                          R * (J[leg] * m.dq.segment<3>(3 * leg));
     gravity_torque[leg] = model_.gravity_torques(leg, q, gravity_base);
     const auto& lp = plan.legs[leg];
-    contact_in[leg] = {lp.state == gait::LegState::Stance, lp.phase, m.foot_contact[leg],
+    const bool planned_stance = lp.state == gait::LegState::Stance;
+    joined_[leg] = joined_[leg] || planned_stance;
+    contact_in[leg] = {planned_stance || !joined_[leg], lp.phase, m.foot_contact[leg],
                        foot_velocity[leg].head<2>().norm()};
   }
   tick_.contact = contact_.update(contact_in);

@@ -67,6 +67,10 @@ class Controller {
   ControllerParams params_;
   motion::MotionGenerator motion_;
   ContactStateMachine contact_;
+  // The robot starts standing: a leg joins the gait at its first planned touch-down and
+  // until then stays a support leg, so a leg that the schedule has mid-swing at t = 0
+  // does not leave the body unsupported (the bound's hind pair would).
+  std::array<bool, 4> joined_{};
   std::shared_ptr<const ForceDistributionSolver> solver_;
   ControlTick tick_;
 };
