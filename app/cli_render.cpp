@@ -3,6 +3,7 @@
 // when complete, so a failed or interrupted run leaves no partial file.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -46,6 +47,7 @@ struct RenderOptions {
   int sheet_frames = 12, sheet_columns = 4, sheet_tile_width = 320;
   bool no_shadows = false, no_overlay = false, forces = false, trails = false, quiet = false, standing = false;
   int msaa = 0, snapshot_msaa = 4, crf = 20;
+  std::string x264_preset = "veryfast";
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -158,6 +160,10 @@ int run_render(const RenderOptions& opt) {
   if (opt.msaa < 0 || opt.msaa > 16) return fail("--msaa must be in 0..16");
   if (opt.snapshot_msaa < 0 || opt.snapshot_msaa > 16) return fail("--snapshot-msaa must be in 0..16");
   if (opt.crf < 0 || opt.crf > 51) return fail("--crf must be in 0..51");
+  static const char* const kX264Presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                             "medium",    "slow",      "slower",   "veryslow"};
+  if (std::find(std::begin(kX264Presets), std::end(kX264Presets), opt.x264_preset) == std::end(kX264Presets))
+    return fail("--x264 " + opt.x264_preset + " is not an x264 preset (ultrafast, superfast, veryfast, ..., veryslow)");
 
   model::RobotModel robot;
   try {
@@ -182,6 +188,7 @@ int run_render(const RenderOptions& opt) {
       vs.height = height;
       vs.fps = opt.fps;
       vs.crf = opt.crf;
+      vs.preset = opt.x264_preset;
       video = std::make_unique<render::VideoWriter>(opt.out, vs);
     }
     std::unique_ptr<StateSource> source = make_state_source(robot, *preset, opt.standing);
@@ -309,6 +316,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--snapshot-msaa", opt->snapshot_msaa, "Multisampled edges for the --snapshot frame (default 4)");
   cmd->add_flag("--standing", opt->standing, "Show the robot standing under a joint PD instead of the roll-out");
   cmd->add_option("--crf", opt->crf, "x264 quality, lower is better (default 20)");
+  cmd->add_option("--x264", opt->x264_preset, "x264 speed preset (default veryfast; ultrafast encodes faster, 4x larger)");
   cmd->add_flag("--quiet", opt->quiet, "No progress or summary");
   cmd->callback([opt] { set_exit_status(run_render(*opt)); });
 }

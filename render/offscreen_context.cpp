@@ -15,7 +15,6 @@ namespace pronk::render {
 struct OffscreenContext::Impl {
   OSMesaContext context = nullptr;
   std::vector<unsigned char> buffer;  // RGBA, the context's default framebuffer
-  std::vector<unsigned char> rgba;    // read-back scratch
 };
 
 OffscreenContext::OffscreenContext(int width, int height)
@@ -54,13 +53,11 @@ Image OffscreenContext::read_pixels() {
 
 void OffscreenContext::read_pixels(Image& out) {
   if (out.width != width_ || out.height != height_) out = Image(width_, height_);
-  // RGBA is the buffer's own format, the cheapest to read; GL's rows are bottom-up.
-  impl_->rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, impl_->rgba.data());
+  // OSMesa's contract: once glFinish returns, the frame is in the buffer we gave it
+  // (RGBA, rows bottom-up). Reading it there saves the copy glReadPixels would make.
+  glFinish();
   for (int y = 0; y < height_; ++y) {
-    const unsigned char* src = &impl_->rgba[static_cast<std::size_t>(height_ - 1 - y) * width_ * 4];
+    const unsigned char* src = &impl_->buffer[static_cast<std::size_t>(height_ - 1 - y) * width_ * 4];
     unsigned char* dst = out.pixel(0, y);
     for (int x = 0; x < width_; ++x) {
       dst[3 * x + 0] = src[4 * x + 0];

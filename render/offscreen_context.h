@@ -21,7 +21,8 @@ class OffscreenContext {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Waits for the GL commands issued so far and returns the default framebuffer.
+  // Waits for the GL commands issued so far and returns the default framebuffer (what
+  // has been drawn into framebuffer 0).
   Image read_pixels();
   // The same into an existing image of the right size (no allocation per frame).
   void read_pixels(Image& out);

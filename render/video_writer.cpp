@@ -154,6 +154,8 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
   if (d.format->oformat->flags & AVFMT_GLOBALHEADER) d.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   av_opt_set(d.codec->priv_data, "preset", settings.preset.c_str(), 0);
   av_opt_set(d.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
+  if (!settings.x264_params.empty() && av_opt_set(d.codec->priv_data, "x264-params", settings.x264_params.c_str(), 0) < 0)
+    throw RenderError("x264 does not take the options " + settings.x264_params);
   rc = avcodec_open2(d.codec, encoder, nullptr);
   if (rc < 0) throw RenderError("could not open the H.264 encoder: " + av_error_text(rc));
   rc = avcodec_parameters_from_context(d.stream->codecpar, d.codec);

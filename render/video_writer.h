@@ -16,6 +16,7 @@ struct VideoSettings {
   int fps = 30;
   int crf = 20;                    // x264 constant quality: lower is better, 0..51
   std::string preset = "veryfast"; // x264 speed preset
+  std::string x264_params;         // extra x264 options "key=value:key=value", may be empty
 };
 
 class VideoWriter {

@@ -114,14 +114,11 @@ TEST_F(CliRender, BadArgumentsExitOneWithAMessageAndLeaveNothing) {
 }
 
 TEST_F(CliRender, UnwritableFolderIsRefused) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
-  fs::create_directories(dir_ / "locked");
-  fs::permissions(dir_ / "locked", fs::perms::owner_read | fs::perms::owner_exec);
-  const auto r = run_pronk("render --preset " + kPreset + " --out " + path("locked/v.mp4"));
+  // /proc exists as a folder but takes no new files, for root as for anyone.
+  const auto r = run_pronk("render --preset " + kPreset + " --seconds 1 --out /proc/pronk_render_test.mp4");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("locked"), std::string::npos) << r.err;
-  fs::permissions(dir_ / "locked", fs::perms::owner_all);
-  EXPECT_TRUE(fs::is_empty(dir_ / "locked"));
+  EXPECT_NE(r.err.find("cannot write /proc/pronk_render_test.mp4"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("/proc/pronk_render_test.mp4"));
 }
 
 TEST_F(CliRender, InterruptedRunLeavesNoPartialFile) {
