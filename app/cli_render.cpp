@@ -8,12 +8,15 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "commands.h"
 #include "gait/classify.h"
@@ -52,6 +55,13 @@ struct RenderOptions {
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+// CPU time of every thread of the process (llvmpipe's and x264's included) [s].
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "pronk render: %s\n", message.c_str());
@@ -173,6 +183,12 @@ int run_render(const RenderOptions& opt) {
   }
 
 
+  // The encoder has a thread of its own; llvmpipe gets the other cores unless told
+  // otherwise (on 2 cores this halves its threading overhead, measured in docs/results.md).
+  if (!std::getenv("LP_NUM_THREADS")) {
+    const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+    setenv("LP_NUM_THREADS", std::to_string(cores - 1).c_str(), 0);
+  }
   try {
     render::OffscreenContext context(width, height);
     render::RenderSettings settings;
@@ -194,6 +210,10 @@ int run_render(const RenderOptions& opt) {
     std::unique_ptr<StateSource> source = make_state_source(robot, *preset, opt.standing);
     const gait::ApsParams& aps = preset->gait;
     const std::string gait_label(gait::class_label(gait::classify(aps)));
+    // "static_walk · static walk (lateral sequence)"; just "trot" where the two agree.
+    std::string plain_name = preset->name;
+    std::replace(plain_name.begin(), plain_name.end(), '_', ' ');
+    const std::string title = plain_name == gait_label ? preset->name : preset->name + "  \u00b7  " + gait_label;
     if (!opt.quiet)
       std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s\n", preset->name.c_str(),
                    gait_label.c_str(), source->description().c_str(), frames, width, height, opt.fps,
@@ -209,26 +229,27 @@ int run_render(const RenderOptions& opt) {
         opt.contact_sheet.empty() ? std::vector<int>{} : render::contact_sheet_picks(frames, opt.sheet_frames);
     std::vector<render::Image> sheet_tiles;
     render::Image frame, snapshot;
-    double sim_s = 0, render_s = 0, encode_s = 0;
+    double sim_s = 0;
     const auto start = Clock::now();
+    const double cpu_start = process_cpu_s();
     auto last_report = start;
     std::size_t next_pick = 0;
     for (int i = 0; i < frames; ++i) {
       if (g_interrupted) throw render::RenderError("interrupted; no output was written");
       const double t = double(i) / opt.fps;
-      auto t0 = Clock::now();
+      const auto t0 = Clock::now();
       const SourceFrame f = source->advance_to(t);
       const sim::RobotState& state = *f.state;
       trails.add(state);
       std::array<bool, gait::kNumLegs> contact{};
       for (int leg = 0; leg < gait::kNumLegs; ++leg) contact[leg] = state.feet[leg].contact;
       strip.add(aps, f.gait, contact);
-      auto t1 = Clock::now();
+      const auto t1 = Clock::now();
 
       const render::Scene scene = render::scene_from_state(robot, state, source->terrain(), scene_options, &trails);
       const render::Camera cam = camera.update(state.base_pose.translation(), 1.0 / opt.fps);
       render::OverlayInfo info;
-      info.title = preset->name + "  (" + gait_label + ")";
+      info.title = title;
       info.subtitle = source->description();
       if (f.fell) info.subtitle += "; fell";
       info.time_s = t;
@@ -249,16 +270,13 @@ int run_render(const RenderOptions& opt) {
         renderer.set_msaa_samples(opt.msaa);
       }
       draw_frame(frame);
-      auto t2 = Clock::now();
       if (video) video->add_frame(frame);
-      auto t3 = Clock::now();
+      const auto t3 = Clock::now();
       if (next_pick < picks.size() && picks[next_pick] == i) {
         sheet_tiles.push_back(render::downscale(frame, opt.sheet_tile_width));
         ++next_pick;
       }
       sim_s += std::chrono::duration<double>(t1 - t0).count();
-      render_s += std::chrono::duration<double>(t2 - t1).count();
-      encode_s += std::chrono::duration<double>(t3 - t2).count();
       if (!opt.quiet && (std::chrono::duration<double>(t3 - last_report).count() > 1.0 || i + 1 == frames)) {
         last_report = t3;
         const double wall = std::chrono::duration<double>(t3 - start).count();
@@ -277,11 +295,13 @@ int run_render(const RenderOptions& opt) {
                                              double(snapshot_frame) / opt.fps);
       if (!opt.contact_sheet.empty())
         std::printf("wrote %s: %zu frames\n", opt.contact_sheet.c_str(), sheet_tiles.size());
-      std::printf("%d frames in %.2f s: %.1f frames/s overall; render %.1f frames/s, encode %.1f frames/s, "
-                  "render + encode %.1f frames/s; simulation %.2f s\n",
-                  frames, wall, frames / wall, frames / std::max(render_s, 1e-9),
-                  video ? frames / std::max(encode_s, 1e-9) : 0.0, frames / std::max(render_s + encode_s, 1e-9),
-                  sim_s);
+      // Encoding overlaps rendering on its own thread, so the throughput of the two is the
+      // wall time without the simulation's share.
+      const double cpu_ms = (process_cpu_s() - cpu_start) * 1e3 / frames;
+      std::printf("%d frames in %.2f s (%.1f frames/s); render%s %.1f frames/s without the simulation's %.2f s; "
+                  "CPU %.1f ms per frame\n",
+                  frames, wall, frames / wall, video ? " + encode" : "", frames / std::max(wall - sim_s, 1e-9), sim_s,
+                  cpu_ms);
     }
   } catch (const render::RenderError& e) {
     return fail(e.what());

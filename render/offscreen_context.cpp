@@ -24,7 +24,7 @@ OffscreenContext::OffscreenContext(int width, int height)
                       " is outside 1.." + std::to_string(kMaxSize) + " pixels per side");
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                          OSMESA_DEPTH_BITS, 24,
-                         OSMESA_STENCIL_BITS, 8,
+                         OSMESA_STENCIL_BITS, 0,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3,
@@ -59,11 +59,10 @@ void OffscreenContext::read_pixels(Image& out) {
   for (int y = 0; y < height_; ++y) {
     const unsigned char* src = &impl_->buffer[static_cast<std::size_t>(height_ - 1 - y) * width_ * 4];
     unsigned char* dst = out.pixel(0, y);
-    for (int x = 0; x < width_; ++x) {
-      dst[3 * x + 0] = src[4 * x + 0];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
+    // Four bytes in, four out, advancing the output by three: each copy's fourth byte
+    // is overwritten by the next pixel, all but the row's last, copied by itself.
+    for (int x = 0; x + 1 < width_; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+    std::memcpy(dst + 3 * (width_ - 1), src + 4 * (width_ - 1), 3);
   }
 }
 

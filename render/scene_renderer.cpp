@@ -68,6 +68,7 @@ MeshData make_sky_dome() {
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei index_count = 0;
+  std::size_t vbo_bytes = 0, ebo_bytes = 0;  // storage allocated (the batch's)
 
   // Six floats per vertex (position, normal or colour) for the static meshes.
   void upload_static(const MeshData& data) {
@@ -80,11 +81,21 @@ struct GpuMesh {
     glBindVertexArray(0);
     index_count = static_cast<GLsizei>(data.indices.size());
   }
-  // The per-frame scene batch: position, normal, colour and gloss.
+  // The per-frame scene batch: position, normal, colour and gloss. The buffers keep their
+  // storage from frame to frame (new storage every frame costs llvmpipe fresh pages).
   void upload_batch(const SceneBatch& b) {
     create();
-    glBufferData(GL_ARRAY_BUFFER, b.vertices.size() * sizeof(float), b.vertices.data(), GL_STREAM_DRAW);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, b.indices.size() * sizeof(std::uint32_t), b.indices.data(), GL_STREAM_DRAW);
+    const std::size_t vbytes = b.vertices.size() * sizeof(float), ibytes = b.indices.size() * sizeof(std::uint32_t);
+    if (vbytes > vbo_bytes) {
+      vbo_bytes = vbytes + vbytes / 2;
+      glBufferData(GL_ARRAY_BUFFER, vbo_bytes, nullptr, GL_DYNAMIC_DRAW);
+    }
+    if (ibytes > ebo_bytes) {
+      ebo_bytes = ibytes + ibytes / 2;
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, ebo_bytes, nullptr, GL_DYNAMIC_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, vbytes, b.vertices.data());
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, ibytes, b.indices.data());
     constexpr int n = SceneBatch::kFloatsPerVertex;
     attribute(0, 3, n, 0);
     attribute(1, 3, n, 3);
@@ -406,7 +417,9 @@ void SceneRenderer::render(const Scene& scene, const Camera& camera, int width, 
   // spare the ground and sky behind the robot. The sky covers every pixel the rest
   // leaves, so only depth needs clearing.
   auto draw_passes = [&]() {
-    glClear(GL_DEPTH_BUFFER_BIT);
+    // Stencil with depth: clearing depth alone in a depth-stencil buffer makes llvmpipe
+    // mask every word instead of filling the buffer.
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, shadows ? d.shadow_texture : 0);
     glDepthFunc(GL_LESS);
