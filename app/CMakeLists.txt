@@ -10,9 +10,12 @@ add_executable(pronk
   cli_gait.cpp
   cli_render.cpp
   render_source.cpp
+  cli_gui.cpp
 )
 target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pronk PRIVATE pronk_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(pronk PRIVATE pronk_render)
+add_subdirectory(gui)
+target_link_libraries(pronk PRIVATE pronk_gui)
 target_compile_definitions(pronk PRIVATE PRONK_VERSION="${PROJECT_VERSION}"
                                          PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")

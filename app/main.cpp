@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   pronk::app::add_optimize_command(app);
   pronk::app::add_gait_command(app);
   pronk::app::add_render_command(app);
+  pronk::app::add_gui_command(app);
 
   try {
     app.parse(argc, argv);
@@ -37,9 +38,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pronk: %s\n\n%s", e.what(), app.help().c_str());
     return 2;
   }
-  if (app.get_subcommands().empty()) {
-    std::fprintf(stderr, "%s", app.help().c_str());
-    return 2;
-  }
+  // `pronk` alone opens the GUI with the default preset.
+  if (app.get_subcommands().empty()) return pronk::app::run_gui_default();
   return pronk::app::exit_status();
 }

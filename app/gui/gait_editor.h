@@ -1,0 +1,62 @@
+#pragma once
+// GaitEditor: the interactive gait diagram (the paper's Fig. 2) drawn with Dear ImGui.
+// One track per leg (LF, RF, LH, RH) over one cycle with its planned stance bar, the
+// measured contacts of the last cycle under it and a cursor at the gait's phase; bars are
+// dragged by their bodies (touch-down), their ends (duty factor) and the cycle handles at
+// the right (D_f, D_h), with the arithmetic of gait_drag.h. Snapping to 1 % is on unless
+// Shift is held. Beside the diagram: numeric fields, the live gait class and flight
+// fraction, and the built-in patterns.
+#include <optional>
+
+#include "gait/aps.h"
+#include "gait/schedule.h"
+#include "gui/gait_drag.h"
+#include "render/gait_diagram.h"
+
+namespace pronk::gui {
+
+class GaitEditor {
+ public:
+  // Draws the editor into the current ImGui window, `height` pixels tall and the window's
+  // remaining width. Edits `aps` in place; returns true if it changed this frame.
+  bool draw(gait::ApsParams& aps, const gait::GaitState& now, const render::ContactStrip* strip, float height);
+
+  bool dragging() const { return drag_.has_value(); }
+  std::optional<DragTarget> drag_target() const;
+
+  // The geometry of the last draw, in screen pixels, for the tests' mouse.
+  // Row position u (fraction of the row's cycle, LF's touch-down at 0) to x on the screen.
+  float screen_x(const gait::ApsParams& aps, int leg, double u) const;
+  float bar_y(int leg) const { return 0.5f * (layout_.planned_y0[leg] + layout_.planned_y1[leg]); }
+  float axis_width() const { return layout_.axis_x1 - layout_.axis_x0; }
+  // The x of the cycle handles and the y of the fore (LF/RF) and hind (LH/RH) handle.
+  float cycle_handle_x() const { return handle_x0_ + 0.5f * (handle_x1_ - handle_x0_); }
+  float cycle_handle_y(bool fore) const;
+  const render::GaitDiagramLayout& layout() const { return layout_; }
+
+  // The view's shift (fore cycles): dragging LF moves the axis' origin with it so that only
+  // LF's bar moves on the screen; "LF at 0" puts it back.
+  double origin() const { return origin_; }
+
+ private:
+  struct Drag {
+    DragTarget target;
+    gait::ApsParams start;
+    float mouse_x0 = 0;
+    double origin0 = 0;
+  };
+  double row_origin(const gait::ApsParams& aps, int leg) const;
+  double row_position(const gait::ApsParams& aps, int leg, float x) const;  // inverse of screen_x
+  bool draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const render::ContactStrip* strip, float width,
+                    float height);
+  bool draw_fields(gait::ApsParams& aps);
+  std::optional<DragTarget> hit(const gait::ApsParams& aps, float x, float y) const;
+
+  render::GaitDiagramLayout layout_;
+  float handle_x0_ = 0, handle_x1_ = 0;
+  std::optional<Drag> drag_;
+  double origin_ = 0.0;
+  bool lock_cycles_ = true;
+};
+
+}  // namespace pronk::gui

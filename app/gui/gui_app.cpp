@@ -1,0 +1,226 @@
+#include "gui/gui_app.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "gui/keys.h"
+#include "gui/scene_view.h"
+
+namespace pronk::gui {
+
+namespace fs = std::filesystem;
+
+GuiApp::GuiApp(const model::RobotModel& model, preset::Preset preset, fs::path path, fs::path presets_dir)
+    : model_(model),
+      path_(std::move(path)),
+      presets_dir_(std::move(presets_dir)),
+      scene_view_(std::make_unique<SceneView>()),
+      runner_(std::make_unique<OptimizerRunner>(model)) {
+  load_preset(std::move(preset), path_);
+}
+
+GuiApp::~GuiApp() { runner_->join(); }
+
+void GuiApp::load_preset(preset::Preset p, const fs::path& path) {
+  preset_ = std::move(p);
+  path_ = path;
+  setup_ = preset_.setup();
+  committed_ = setup_;
+  history_.clear();
+  preset_values_.clear();
+  setup_.visit([&](std::string_view name, const double& v, const param::Range&) { preset_values_[std::string(name)] = v; });
+  opt_settings_ = preset_.optimization;
+  saved_opt_settings_ = opt_settings_;
+  setup_error_.clear();
+  previewing_ = false;
+  // A new preset is a new robot: the live simulation starts over with it.
+  auto terrain = live_ ? live_->sim().world().terrain() : std::vector<sim::TerrainBox>{};
+  const bool playing = live_ ? live_->playing() : true;
+  const double speed = live_ ? live_->speed() : 1.0;
+  live_ = std::make_unique<LiveSim>(model_, setup_);
+  for (const auto& box : terrain) live_->add_terrain(box);
+  live_->set_playing(playing);
+  live_->set_speed(speed);
+  live_->set_command_override(command_override_);
+  trails_.clear();
+  camera_.reset_view(live_->sim().state().base_pose.translation());
+}
+
+bool GuiApp::dirty() const { return !(setup_ == preset_.setup()) || !(opt_settings_ == saved_opt_settings_); }
+
+std::string GuiApp::title() const {
+  return "pronk - " + (path_.empty() ? std::string("untitled") : path_.filename().string()) + (dirty() ? " *" : "");
+}
+
+void GuiApp::edit(std::string label) { edit_label_ = std::move(label); }
+
+void GuiApp::frame(double wall_dt_s) {
+  ++frames_;
+  last_wall_dt_ = wall_dt_s;
+  frame_acc_s_ += wall_dt_s;
+  ++frame_acc_n_;
+  if (frame_acc_s_ >= 0.5) {
+    frame_ms_ = 1000.0 * frame_acc_s_ / frame_acc_n_;
+    frame_acc_s_ = 0;
+    frame_acc_n_ = 0;
+  }
+  if (runner_->version() != opt_snapshot_.version) opt_snapshot_ = runner_->snapshot();
+
+  handle_shortcuts();
+  live_->advance(wall_dt_s);
+  trails_.add(live_->sim().state());
+
+  const ImGuiIO& io = ImGui::GetIO();
+  draw_menu_bar();
+  const float menu = ImGui::GetFrameHeight();
+  layout_ = compute_layout(io.DisplaySize, menu, ImGui::GetFontSize());
+  draw_params_window();
+  draw_viewport_window();
+  draw_gait_window();
+  draw_sim_window();
+  draw_tabs_window();
+  draw_dialogs();
+
+  record_finished_edits();
+  sync_live_setup();
+}
+
+void GuiApp::handle_shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;  // typing in a field: its keys are its own
+  if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kZ, false)) {
+    if (io.KeyShift) redo();
+    else undo();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY, false)) redo();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kS, false)) save();
+  if (!io.KeyCtrl && !io.KeyAlt) {
+    if (ImGui::IsKeyPressed(keys::kSpace, false)) live_->set_playing(!live_->playing());
+    if (ImGui::IsKeyPressed(keys::kR, false)) live_->reset();
+  }
+}
+
+void GuiApp::record_finished_edits() {
+  // An edit counts once it is finished: no slider held, no bar dragged. A drag over many
+  // frames is then one step in the history.
+  if (ImGui::IsAnyItemActive() || gait_editor_.dragging()) return;
+  if (setup_ == committed_) return;
+  history_.record(edit_label_.empty() ? std::string("edit") : edit_label_, committed_, setup_);
+  committed_ = setup_;
+}
+
+void GuiApp::sync_live_setup() {
+  const rollout::Setup* target = &setup_;
+  if (previewing_ && opt_snapshot_.best) target = &*opt_snapshot_.best;
+  if (*target == live_->setup()) {
+    setup_error_.clear();
+    return;
+  }
+  try {
+    live_->set_setup(*target);
+    setup_error_.clear();
+  } catch (const std::invalid_argument& e) {
+    // A cross-field condition (e.g. swing_lateral_start < swing_lateral_end): the robot
+    // keeps the last valid parameters and the panel says why.
+    setup_error_ = e.what();
+  }
+}
+
+void GuiApp::undo() {
+  // A change still under way is finished first, so that it is what gets undone.
+  if (!(setup_ == committed_)) {
+    history_.record(edit_label_.empty() ? std::string("edit") : edit_label_, committed_, setup_);
+    committed_ = setup_;
+  }
+  if (auto s = history_.undo()) {
+    setup_ = *s;
+    committed_ = setup_;
+    status_ = "undone";
+  }
+}
+
+void GuiApp::redo() {
+  if (auto s = history_.redo()) {
+    setup_ = *s;
+    committed_ = setup_;
+    status_ = "redone";
+  }
+}
+
+bool GuiApp::save() {
+  if (path_.empty()) {
+    status_ = "no file yet: use Save as";
+    return false;
+  }
+  return save_as(path_);
+}
+
+bool GuiApp::save_as(const fs::path& path) {
+  preset::Preset p = preset_;
+  p.set_setup(setup_);
+  p.optimization = opt_settings_;
+  if (p.name.empty() || path != path_) p.name = path.stem().string();
+  try {
+    preset::save(p, path);  // atomic: a temporary file renamed over the old one
+  } catch (const std::exception& e) {
+    status_ = std::string("not saved: ") + e.what();
+    return false;
+  }
+  preset_ = p;
+  path_ = path;
+  saved_opt_settings_ = opt_settings_;
+  preset_values_.clear();
+  setup_.visit([&](std::string_view name, const double& v, const param::Range&) { preset_values_[std::string(name)] = v; });
+  status_ = "saved " + path.string();
+  preset_list_age_s_ = 1e9;
+  return true;
+}
+
+bool GuiApp::open(const fs::path& path) {
+  try {
+    preset::Preset p = preset::load(path);
+    if (p.name.empty()) p.name = path.stem().string();
+    runner_->join();
+    opt_snapshot_ = runner_->snapshot();
+    load_preset(std::move(p), path);
+    status_ = "opened " + path.string();
+    return true;
+  } catch (const std::exception& e) {
+    status_ = std::string("not opened: ") + e.what();
+    return false;
+  }
+}
+
+bool GuiApp::request_close() {
+  if (!dirty()) {
+    close_confirmed_ = true;
+    return true;
+  }
+  ask_close_ = true;
+  return false;
+}
+
+void GuiApp::start_optimizer() {
+  opt_error_.clear();
+  previewing_ = false;
+  try {
+    runner_->start(setup_, opt_settings_, opt_threads_);
+  } catch (const std::exception& e) {
+    opt_error_ = e.what();
+  }
+  opt_snapshot_ = runner_->snapshot();
+}
+
+void GuiApp::preview_best(bool on) { previewing_ = on && opt_snapshot_.best.has_value(); }
+
+bool GuiApp::apply_best() {
+  if (!opt_snapshot_.best) return false;
+  previewing_ = false;
+  setup_ = *opt_snapshot_.best;
+  edit("optimizer's best candidate");
+  return true;
+}
+
+}  // namespace pronk::gui

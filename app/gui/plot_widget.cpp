@@ -1,0 +1,145 @@
+#include "gui/plot_widget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace pronk::gui {
+
+namespace {
+
+float to_axis(float v, bool log_y) { return log_y ? std::log10(v) : v; }
+
+// A tick step of 1, 2 or 5 times a power of ten, about `count` ticks over `range`.
+float tick_step(float range, int count) {
+  const float raw = range / std::max(count, 1);
+  const float p = std::pow(10.0f, std::floor(std::log10(raw)));
+  for (float m : {1.0f, 2.0f, 5.0f})
+    if (raw <= m * p) return m * p;
+  return 10.0f * p;
+}
+
+}  // namespace
+
+void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> series, std::span<const PlotLine> lines,
+               const PlotOptions& o) {
+  if (size.x <= 0) size.x = ImGui::GetContentRegionAvail().x;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(size);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float fs = ImGui::GetFontSize();
+  const ImVec2 p1(p0.x + size.x, p0.y + size.y);
+  draw->AddRectFilled(p0, p1, IM_COL32(24, 27, 33, 255), 3.0f);
+
+  // The y range: data and limit lines, padded by 5 %.
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  if (o.auto_y) {
+    for (const auto& s : series)
+      for (std::size_t i = 0; i < s.y.size(); ++i) {
+        if (s.x[i] < o.x_min || s.x[i] > o.x_max) continue;
+        const float v = s.y[i];
+        if (!std::isfinite(v) || (o.log_y && v <= 0)) continue;
+        lo = std::min(lo, to_axis(v, o.log_y));
+        hi = std::max(hi, to_axis(v, o.log_y));
+      }
+    for (const auto& l : lines)
+      if (!o.log_y || l.y > 0) {
+        lo = std::min(lo, to_axis(l.y, o.log_y));
+        hi = std::max(hi, to_axis(l.y, o.log_y));
+      }
+    if (!std::isfinite(lo)) lo = 0, hi = 1;
+    if (hi - lo < 1e-6f) lo -= 0.5f, hi += 0.5f;
+    const float pad = 0.05f * (hi - lo);
+    lo -= pad;
+    hi += pad;
+  } else {
+    lo = to_axis(o.y_min, o.log_y);
+    hi = to_axis(o.y_max, o.log_y);
+  }
+
+  const float left = p0.x + 3.6f * fs, right = p1.x - 0.4f * fs;
+  const float top = p0.y + 1.3f * fs, bottom = p1.y - 0.4f * fs;
+  auto X = [&](float x) { return left + (x - o.x_min) / std::max(o.x_max - o.x_min, 1e-9f) * (right - left); };
+  auto Y = [&](float a) { return bottom - (a - lo) / (hi - lo) * (bottom - top); };
+
+  draw->AddText(ImVec2(p0.x + 0.4f * fs, p0.y + 0.1f * fs), IM_COL32(225, 228, 235, 255), title);
+  // Legend on the title line, right-aligned.
+  float lx = p1.x - 0.4f * fs;
+  for (auto it = series.rbegin(); it != series.rend(); ++it) {
+    if (!*it->label) continue;
+    const float w = ImGui::CalcTextSize(it->label).x;
+    lx -= w;
+    draw->AddText(ImVec2(lx, p0.y + 0.1f * fs), it->color, it->label);
+    lx -= 0.8f * fs;
+  }
+
+  // Grid and tick labels.
+  draw->PushClipRect(p0, p1, true);
+  const float step = o.log_y ? 1.0f : tick_step(hi - lo, 4);
+  char buf[32];
+  for (float t = std::ceil(lo / step) * step; t <= hi; t += step) {
+    const float y = Y(t);
+    draw->AddLine(ImVec2(left, y), ImVec2(right, y), IM_COL32(60, 64, 72, 255));
+    if (o.log_y) std::snprintf(buf, sizeof buf, "1e%d", int(std::lround(t)));
+    else std::snprintf(buf, sizeof buf, "%g", std::abs(t) < step * 1e-3f ? 0.0f : t);
+    draw->AddText(ImVec2(p0.x + 0.3f * fs, y - 0.5f * fs), IM_COL32(160, 165, 175, 255), buf);
+  }
+  draw->PopClipRect();
+
+  draw->PushClipRect(ImVec2(left, top), ImVec2(right, bottom), true);
+  for (const auto& l : lines) {
+    if (o.log_y && l.y <= 0) continue;
+    const float y = Y(to_axis(l.y, o.log_y));
+    draw->AddLine(ImVec2(left, y), ImVec2(right, y), l.color, 1.0f);
+    if (*l.label) draw->AddText(ImVec2(left + 0.3f * fs, y - fs), l.color, l.label);
+  }
+  std::vector<ImVec2> pts;
+  for (const auto& s : series) {
+    pts.clear();
+    if (s.points) {
+      // Small squares: two triangles each (llvmpipe pays per triangle).
+      for (std::size_t i = 0; i < s.y.size(); ++i) {
+        if (!std::isfinite(s.y[i]) || (o.log_y && s.y[i] <= 0)) continue;
+        const ImVec2 p(X(s.x[i]), Y(to_axis(s.y[i], o.log_y)));
+        draw->AddRectFilled(ImVec2(p.x - 1.5f, p.y - 1.5f), ImVec2(p.x + 1.5f, p.y + 1.5f), s.color);
+      }
+      continue;
+    }
+    // Lines: at most the extremes of each two-pixel column (in the order they occurred), so
+    // a 1000-sample signal costs a few hundred segments (llvmpipe pays per triangle) and
+    // no peak is lost.
+    float col = -1e30f, lo_y = 0, hi_y = 0;
+    bool lo_first = true;
+    auto flush = [&]() {
+      if (col < -1e29f) return;
+      if (lo_y == hi_y) {
+        pts.emplace_back(col, lo_y);
+      } else {
+        pts.emplace_back(col, lo_first ? lo_y : hi_y);
+        pts.emplace_back(col, lo_first ? hi_y : lo_y);
+      }
+    };
+    for (std::size_t i = 0; i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i]) || (o.log_y && s.y[i] <= 0)) continue;
+      const float px = 2.0f * std::floor(0.5f * X(s.x[i])), py = Y(to_axis(s.y[i], o.log_y));
+      if (px != col) {
+        flush();
+        col = px;
+        lo_y = hi_y = py;
+        lo_first = true;
+      } else if (py < lo_y) {
+        lo_y = py;
+        lo_first = false;  // the new minimum (screen y) came after the maximum
+      } else if (py > hi_y) {
+        hi_y = py;
+        lo_first = true;
+      }
+    }
+    flush();
+    if (pts.size() >= 2) draw->AddPolyline(pts.data(), int(pts.size()), s.color, 0, s.thickness);
+  }
+  draw->PopClipRect();
+}
+
+}  // namespace pronk::gui

@@ -1,0 +1,40 @@
+#pragma once
+// SignalHistory: the last seconds of the live simulation for the plots panel (the paper's
+// Fig. 5): per joint the desired (commanded, before clamping) and applied torque, the
+// speed and the mechanical power tau * dq; the body height and pitch; the feet's
+// measured contacts. Sampled at a fixed period of simulated time so the plots look the
+// same at every simulation speed.
+#include <array>
+#include <deque>
+
+#include "model/robot_model.h"
+#include "sim/world.h"
+
+namespace pronk::gui {
+
+struct SignalSample {
+  float time_s = 0;
+  std::array<float, model::kNumJoints> tau_desired{}, tau_applied{}, speed{}, power{};
+  float body_height_m = 0;
+  float pitch_rad = 0;
+  std::array<bool, model::kNumLegs> contact{};
+};
+
+class SignalHistory {
+ public:
+  explicit SignalHistory(double window_s = 4.0, double period_s = 0.004) : window_s_(window_s), period_s_(period_s) {}
+
+  // Offers the state after a physics step; it is kept if a period has passed since the
+  // last sample (a state from before the last sample starts the history over).
+  void offer(const sim::RobotState& state);
+  void clear() { samples_.clear(); }
+
+  const std::deque<SignalSample>& samples() const { return samples_; }
+  double window_s() const { return window_s_; }
+
+ private:
+  double window_s_, period_s_;
+  std::deque<SignalSample> samples_;
+};
+
+}  // namespace pronk::gui
