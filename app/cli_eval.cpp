@@ -113,7 +113,8 @@ int run_eval(const EvalOptions& opt) {
   if (opt.noise) p.simulation.sensor = rollout::SensorNoise::robot_like();
   const model::RobotModel robot = model::RobotModel::load_default();
   const rollout::RolloutResult r = rollout::run_rollout(robot, p.setup(), {opt.seconds, true});
-  const auto cost = optimize::rollout_cost(r.metrics, opt.seconds, optimize::CostWeights{}, optimize::CostTargets{});
+  // The preset's own objective: what pronk optimize minimised for it.
+  const auto cost = optimize::rollout_cost(r.metrics, opt.seconds, p.optimization.weights, p.optimization.targets);
   const auto limits = rollout::exceeded_limits(robot, r.metrics);
   if (opt.json)
     std::cout << metrics_json(r.metrics, cost, limits).dump(2) << "\n";

@@ -202,3 +202,41 @@ TEST(Preset, ShippedTrotPreset) {
   // Writing it back and reading that gives the same preset.
   EXPECT_EQ(preset::parse(preset::to_json_text(p), "rewritten"), p);
 }
+
+TEST(Preset, OptimizationSectionRoundTripsAndIsChecked) {
+  Preset p = preset::parse(with_gait(R"("optimization": {
+      "free": {"gait.cycle_fore_s": [0.3, 0.8], "control.vmc.kp_pitch": [10, 900]},
+      "ties": {"gait.cycle_hind_s": "gait.cycle_fore_s"},
+      "weights": {"flight_reward": 10}, "evaluations": 200, "seed": 3,
+      "curriculum": [{"noise_scale": 0.5, "joint_range_margin_rad": 0.02, "torque_limit_nm": 25}]},
+    "provenance": {"start_preset": "a.json", "evaluations": 200, "best_cost": -1.5, "start_cost": 2,
+                   "date": "2026-12-13T00:00:00Z", "pronk_version": "0.1.0"})"),
+                             "opt.json");
+  ASSERT_EQ(p.optimization.free.size(), 2u);
+  EXPECT_EQ(p.optimization.free[1].name, "control.vmc.kp_pitch");
+  EXPECT_DOUBLE_EQ(p.optimization.free[1].upper, 900);
+  EXPECT_DOUBLE_EQ(p.optimization.weights.flight_reward, 10);
+  EXPECT_EQ(p.optimization.curriculum.size(), 1u);
+  ASSERT_TRUE(p.provenance.has_value());
+  EXPECT_EQ(p.provenance->start_preset, "a.json");
+  EXPECT_EQ(preset::parse(preset::to_json_text(p), "again"), p);
+
+  EXPECT_EQ(errors_of(with_gait(R"("optimization": {"free": {"gait.no_such": [0, 1]}})")),
+            std::vector<std::string>{"optimization.free.gait.no_such is not a parameter of the preset (names look like gait.duty_fore)"});
+  const auto bounds = errors_of(with_gait(R"("optimization": {"free": {"gait.duty_fore": [0.2, 1.5]}})"));
+  ASSERT_EQ(bounds.size(), 1u);
+  EXPECT_NE(bounds[0].find("expected bounds within (0, 1]"), std::string::npos) << bounds[0];
+  const auto typo = errors_of(with_gait(R"("optimization": {"evaluatoins": 5})"));
+  ASSERT_EQ(typo.size(), 1u);
+  EXPECT_NE(typo[0].find("optimization.evaluatoins is not a known field"), std::string::npos);
+}
+
+TEST(Preset, SaveToAMissingFolderIsOneClearError) {
+  const Preset p = preset::parse(with_gait(), "x");
+  try {
+    preset::save(p, "/nonexistent-folder/p.json");
+    FAIL();
+  } catch (const preset::PresetError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/p.json: cannot be written"), std::string::npos) << e.what();
+  }
+}

@@ -45,6 +45,27 @@ TEST_P(HandTunedPreset, Runs20SecondsAndMatchesItsGaitPattern) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, HandTunedPreset, ::testing::Values("static_walk", "walking_trot", "running_trot"));
+// The optimizer's results (docs/results.md) hold to the same standard.
+INSTANTIATE_TEST_SUITE_P(Optimized, HandTunedPreset, ::testing::Values("flying_trot", "pronk", "bound", "pace"));
+
+TEST(Presets, OptimizedFlyingTrotMoreThanDoublesTheFlightPhase) {
+  const auto p = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "start" / "flying_trot_start.json");
+  const auto start = rollout::run_rollout(starleth(), p.setup(), {20.0, true}).metrics;
+  const auto best = run_preset("flying_trot");
+  ASSERT_FALSE(best.fell);
+  EXPECT_GT(best.flight_fraction, 2.0 * start.flight_fraction);
+  EXPECT_NEAR(best.steady_speed_mps, 0.25, 0.25 * 0.25);
+}
+
+TEST(Presets, OptimizedPronkHopsAllFourLegsTogether) {
+  const auto m = run_preset("pronk");
+  ASSERT_FALSE(m.fell);
+  EXPECT_GT(m.flight_fraction, 0.2);
+  EXPECT_GT(m.body_height_m[1], 0.46);   // hops above the 0.42 m standing height
+  // All four legs touch down together: the same number of steps, lags near 0.
+  for (int leg = 1; leg < 4; ++leg)
+    EXPECT_LT(phase_distance(m.legs[leg].touchdown_lag, 0.0), 0.05) << model::kLegNames[leg];
+}
 
 TEST(Presets, WalkingTrotTracksTheCommandedSpeed) {
   const auto m = run_preset("walking_trot");
