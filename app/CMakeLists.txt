@@ -7,6 +7,7 @@ add_executable(pronk
   cli_info.cpp
   cli_eval.cpp
   cli_optimize.cpp
+  cli_plot.cpp
   cli_gait.cpp
   cli_render.cpp
   render_source.cpp

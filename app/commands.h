@@ -13,6 +13,7 @@ void add_gait_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 void add_gui_command(CLI::App& app);
 // The GUI with its default options, for `pronk` without a subcommand.
 int run_gui_default();

@@ -59,3 +59,26 @@ TEST(CliInfo, BadModelFileIsOneClearError) {
   EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
   std::filesystem::remove(bad);
 }
+
+TEST(CliPlot, DrawsAnOptimizeHistoryAndRejectsOtherFiles) {
+  const std::string dir = "/tmp/pronk_cli_plot_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream h(dir + "/h.csv");
+    h << "evaluation,generation,stage,cost,fell,flight_fraction,mean_speed_mps\n";
+    for (int i = 1; i <= 40; ++i) h << i << "," << (i + 9) / 10 << ",0," << (i % 7 == 0 ? 1500.0 : 10.0 / i) << ","
+                                    << (i % 7 == 0) << ",0.1,0.2\n";
+  }
+  auto r = run_pronk("plot --history " + dir + "/h.csv --out " + dir + "/f.png --size 640x400");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(std::filesystem::file_size(dir + "/f.png"), 1000u);
+  EXPECT_NE(r.out.find("40 roll-outs"), std::string::npos) << r.out;
+  { std::ofstream(dir + "/bad.csv") << "a,b,c\n1,2,3\n"; }
+  r = run_pronk("plot --history " + dir + "/bad.csv --out " + dir + "/g.png");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("not a pronk optimize history"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/g.png"));
+  r = run_pronk("plot --history " + dir + "/h.csv --out " + dir + "/g.png --size 10x10");
+  EXPECT_EQ(r.status, 1);
+  std::filesystem::remove_all(dir);
+}

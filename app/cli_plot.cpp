@@ -1,0 +1,173 @@
+// `pronk plot --history H.csv --out F.png [--size WxH] [--title T]`: the cost of every
+// roll-out of a `pronk optimize` run against its number, with the best-so-far line, above
+// a zoomed view of the same (the paper's Fig. 4). Drawn with Dear ImGui into an OSMesa
+// buffer, so it needs no display.
+#include <glad/gl.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "gui/plot_widget.h"
+#include "io/atomic_file.h"
+#include "render/image.h"
+#include "render/offscreen_context.h"
+
+namespace pronk::app {
+namespace {
+
+struct PlotOptions {
+  std::string history;
+  std::string out;
+  std::string size = "1200x800";
+  std::string title;
+};
+
+struct History {
+  std::vector<float> evaluation, cost, best;
+  int falls = 0;
+};
+
+// Reads the evaluation and cost columns of pronk optimize's history CSV.
+bool read_history(const std::string& path, History& h, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot be read";
+    return false;
+  }
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("evaluation,generation,stage,cost,fell", 0) != 0) {
+    error = path + ": not a pronk optimize history (expected the header evaluation,generation,stage,cost,fell,...)";
+    return false;
+  }
+  int row = 1;
+  float best = std::numeric_limits<float>::infinity();
+  while (std::getline(in, line)) {
+    ++row;
+    std::stringstream ss(line);
+    std::string field[5];
+    for (auto& f : field) std::getline(ss, f, ',');
+    char* end = nullptr;
+    const float e = std::strtof(field[0].c_str(), &end);
+    const bool e_ok = end != field[0].c_str();
+    const float c = std::strtof(field[3].c_str(), &end);
+    if (!e_ok || end == field[3].c_str() || !std::isfinite(c)) {
+      error = path + ": row " + std::to_string(row) + " has no numeric evaluation and cost";
+      return false;
+    }
+    best = std::min(best, c);
+    h.evaluation.push_back(e);
+    h.cost.push_back(c);
+    h.best.push_back(best);
+    h.falls += field[4] == "1";
+  }
+  if (h.cost.empty()) {
+    error = path + ": has no roll-outs";
+    return false;
+  }
+  return true;
+}
+
+int run_plot(const PlotOptions& opt) {
+  int w = 0, h = 0;
+  if (std::sscanf(opt.size.c_str(), "%dx%d", &w, &h) != 2 || w < 320 || h < 240 || w > 4096 || h > 4096) {
+    std::fprintf(stderr, "pronk plot: --size %s: expected WIDTHxHEIGHT between 320x240 and 4096x4096\n", opt.size.c_str());
+    return 1;
+  }
+  History hist;
+  std::string error;
+  if (!read_history(opt.history, hist, error)) {
+    std::fprintf(stderr, "pronk plot: %s\n", error.c_str());
+    return 1;
+  }
+  try {
+    io::check_writable(opt.out);
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "pronk plot: %s\n", e.what());
+    return 1;
+  }
+
+  render::OffscreenContext context(w, h);
+  ImGuiContext* imgui = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(float(w), float(h));
+  const float scale = float(h) / 800.0f;
+  ImFontConfig font;
+  font.SizePixels = std::round(15.0f * scale);
+  if (FILE* f = std::fopen("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "rb")) {
+    std::fclose(f);
+    io.Fonts->AddFontFromFileTTF("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", font.SizePixels);
+  } else {
+    io.Fonts->AddFontDefault(&font);
+  }
+  ImGui::StyleColorsDark();
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(io.DisplaySize);
+  ImGui::Begin("plot", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground);
+  const float x_max = hist.evaluation.back();
+  const std::string title = opt.title.empty() ? opt.history : opt.title;
+  ImGui::Text("%s", title.c_str());
+  ImGui::TextDisabled("%zu roll-outs (%d fell), best cost %.4g at roll-out %.0f; cost per roll-out (blue), best so far (red)",
+                      hist.cost.size(), hist.falls, hist.best.back(),
+                      hist.evaluation[std::min_element(hist.cost.begin(), hist.cost.end()) - hist.cost.begin()]);
+  const float plot_h = (ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing()) / 2;
+  const gui::PlotSeries all[] = {{hist.evaluation, hist.cost, IM_COL32(80, 150, 255, 255), "cost", false, 1.0f},
+                                 {hist.evaluation, hist.best, IM_COL32(240, 80, 60, 255), "best so far", false, 2.0f}};
+  gui::PlotOptions full;
+  full.x_min = 1;
+  full.x_max = std::max(2.0f, x_max);
+  gui::line_plot("all roll-outs", ImVec2(0, plot_h), all, {}, full);
+  // The zoom: from the best cost to the median of the costs, where the search happens.
+  std::vector<float> sorted = hist.cost;
+  std::sort(sorted.begin(), sorted.end());
+  gui::PlotOptions zoom = full;
+  zoom.auto_y = false;
+  const float lo = sorted.front(), hi = std::max(sorted[sorted.size() / 2], lo + 1e-3f);
+  zoom.y_min = lo - 0.05f * (hi - lo);
+  zoom.y_max = hi;
+  gui::line_plot("zoomed: the best-so-far line", ImVec2(0, plot_h), all, {}, zoom);
+  ImGui::TextDisabled("x: roll-out 1 .. %.0f", x_max);
+  ImGui::End();
+  ImGui::Render();
+  glViewport(0, 0, w, h);
+  glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  const render::Image image = context.read_pixels();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext(imgui);
+  try {
+    render::write_png(image, opt.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pronk plot: %s\n", e.what());
+    return 1;
+  }
+  std::printf("wrote %s: %zu roll-outs, best cost %.5g\n", opt.out.c_str(), hist.cost.size(), hist.best.back());
+  return 0;
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto opt = std::make_shared<PlotOptions>();
+  auto* cmd = app.add_subcommand("plot", "Plot a pronk optimize history (cost per roll-out and best so far, Fig. 4) to PNG");
+  cmd->add_option("--history", opt->history, "History CSV written by pronk optimize --history")->required();
+  cmd->add_option("--out", opt->out, "PNG to write")->required();
+  cmd->add_option("--size", opt->size, "Image size WIDTHxHEIGHT (default 1200x800)");
+  cmd->add_option("--title", opt->title, "Title line (default: the history's path)");
+  cmd->callback([opt] { set_exit_status(run_plot(*opt)); });
+}
+
+}  // namespace pronk::app
