@@ -46,7 +46,7 @@ TEST_P(HandTunedPreset, Runs20SecondsAndMatchesItsGaitPattern) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, HandTunedPreset, ::testing::Values("static_walk", "walking_trot", "running_trot"));
 // The optimizer's results (docs/results.md) hold to the same standard.
-INSTANTIATE_TEST_SUITE_P(Optimized, HandTunedPreset, ::testing::Values("flying_trot", "pronk", "bound", "pace"));
+INSTANTIATE_TEST_SUITE_P(Optimized, HandTunedPreset, ::testing::Values("flying_trot", "pronk", "bound", "pace", "transverse_gallop"));
 
 TEST(Presets, OptimizedFlyingTrotMoreThanDoublesTheFlightPhase) {
   const auto p = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "start" / "flying_trot_start.json");
