@@ -40,20 +40,20 @@ void shift_touchdown(gait::ApsParams& a, int leg, double du) {
 // its row, snaps the shift itself).
 double snapped_shift(const gait::ApsParams& a, int leg, double du, bool snap) {
   if (!snap) return du;
-  if (leg == gait::LF) return snap_to(du, kSnapStep);
+  if (leg == gait::LF) return snap_to(du, kSnapPerCycle);
   const double from = touchdown_position(a, leg);
-  return snap_to(from + du, kSnapStep) - from;
+  return snap_to(from + du, kSnapPerCycle) - from;
 }
 
 double scaled_cycle(double cycle_s, double du, bool snap) {
   double c = cycle_s * (1.0 + du);
-  if (snap) c = snap_to(c, kCycleSnapStep_s);
+  if (snap) c = snap_to(c, kCycleSnapPerSecond);
   return std::clamp(c, kMinCycle_s, kMaxCycle_s);
 }
 
 }  // namespace
 
-double snap_to(double x, double step) { return std::round(x / step) * step; }
+double snap_to(double x, double per_unit) { return std::round(x * per_unit) / per_unit; }
 
 double touchdown_position(const gait::ApsParams& a, int leg) {
   const double lh = a.lag_pair * a.cycle_fore_s / a.cycle_hind_s;
@@ -76,7 +76,7 @@ gait::ApsParams drag_gait(const gait::ApsParams& start, const DragTarget& target
       break;
     case DragPart::End: {
       double duty = duty_of(a, target.leg) + du;
-      if (snap) duty = snap_to(duty, kSnapStep);
+      if (snap) duty = snap_to(duty, kSnapPerCycle);
       duty_of(a, target.leg) = std::clamp(duty, kMinDuty, 1.0);
       break;
     }

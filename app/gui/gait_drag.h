@@ -26,8 +26,8 @@ struct DragTarget {
   bool operator==(const DragTarget&) const = default;
 };
 
-inline constexpr double kSnapStep = 0.01;        // cycle fractions
-inline constexpr double kCycleSnapStep_s = 0.01;
+inline constexpr double kSnapPerCycle = 100.0;     // 1 % steps of a cycle
+inline constexpr double kCycleSnapPerSecond = 100.0;  // 0.01 s steps of D_f, D_h
 inline constexpr double kMinDuty = 0.01;
 inline constexpr double kMinCycle_s = 0.1;
 inline constexpr double kMaxCycle_s = 5.0;
@@ -49,7 +49,8 @@ gait::ApsParams drag_gait(const gait::ApsParams& start, const DragTarget& target
 // with the ends grabbed within `edge` of them. nullopt: in the gap between bars.
 std::optional<DragPart> hit_bar(const gait::ApsParams& aps, int leg, double u, double edge);
 
-// x rounded to the nearest multiple of `step`.
-double snap_to(double x, double step);
+// x rounded to the nearest multiple of 1 / per_unit (dividing, so that 57 % is the
+// double nearest 0.57, not 57 * 0.01).
+double snap_to(double x, double per_unit);
 
 }  // namespace pronk::gui

@@ -56,6 +56,24 @@ std::string GuiApp::title() const {
 
 void GuiApp::edit(std::string label) { edit_label_ = std::move(label); }
 
+void GuiApp::note(const char* id) { item_rects_[id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+
+std::optional<ImVec2> GuiApp::item_centre(const std::string& id) const {
+  const auto it = item_rects_.find(id);
+  if (it == item_rects_.end()) return std::nullopt;
+  return ImVec2(0.5f * (it->second.first.x + it->second.second.x), 0.5f * (it->second.first.y + it->second.second.y));
+}
+
+std::optional<ImVec2> GuiApp::viewport_point(const Eigen::Vector3d& p) const {
+  const render::Camera& c = camera_.camera();
+  const double aspect = viewport_image_size_.x / std::max(viewport_image_size_.y, 1.0f);
+  const Eigen::Vector4f clip = c.projection_matrix(aspect) * c.view_matrix() * Eigen::Vector4f(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+  if (clip.w() <= 0) return std::nullopt;
+  const float nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
+  return ImVec2(viewport_image_pos_.x + 0.5f * (nx + 1.0f) * viewport_image_size_.x,
+                viewport_image_pos_.y + 0.5f * (1.0f - ny) * viewport_image_size_.y);
+}
+
 void GuiApp::frame(double wall_dt_s) {
   ++frames_;
   last_wall_dt_ = wall_dt_s;
@@ -73,6 +91,7 @@ void GuiApp::frame(double wall_dt_s) {
   trails_.add(live_->sim().state());
 
   const ImGuiIO& io = ImGui::GetIO();
+  item_rects_.clear();  // they are of this frame's items only
   draw_menu_bar();
   const float menu = ImGui::GetFrameHeight();
   layout_ = compute_layout(io.DisplaySize, menu, ImGui::GetFontSize());

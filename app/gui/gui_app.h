@@ -77,6 +77,12 @@ class GuiApp {
   const std::string& optimizer_error() const { return opt_error_; }
   const std::string& status() const { return status_; }
 
+  // Where a named control was drawn in the last frame ("optimizer.start", "tab.optimizer",
+  // ...: see the note() calls), for the headless tests' mouse; nullopt if not drawn.
+  std::optional<ImVec2> item_centre(const std::string& id) const;
+  // Where a world point appears on the screen in the viewport (last frame's camera).
+  std::optional<ImVec2> viewport_point(const Eigen::Vector3d& world) const;
+
   // What the buttons do (tests press them through the UI too).
   void undo();
   void redo();
@@ -92,6 +98,7 @@ class GuiApp {
   void sync_live_setup();
   void record_finished_edits();
   void edit(std::string label);  // the panels call this when they change setup_
+  void note(const char* id);     // remembers the last item's rectangle under `id`
 
   void draw_menu_bar();
   void draw_params_window();
@@ -152,6 +159,7 @@ class GuiApp {
   std::string status_;
 
   Layout layout_;
+  std::unordered_map<std::string, std::pair<ImVec2, ImVec2>> item_rects_;
   int plot_joint_ = 1;  // LF_HFE
   long frames_ = 0;
   double frame_ms_ = 0.0, frame_acc_s_ = 0.0;

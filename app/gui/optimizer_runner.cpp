@@ -92,6 +92,8 @@ void OptimizerRunner::work(std::unique_ptr<optimize::GaitOptimizer> optimizer) {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [this] { return stop_requested_ || !pause_requested_; });
         if (stop_requested_) break;
+        snapshot_.working = true;
+        ++snapshot_.version;
       }
       optimizer->step();
       const bool done = optimizer->finished();
@@ -105,7 +107,8 @@ void OptimizerRunner::work(std::unique_ptr<optimize::GaitOptimizer> optimizer) {
 }
 
 void OptimizerRunner::publish(const optimize::GaitOptimizer& opt, RunState state, const std::string& error) {
-  // Copy what changed outside the lock's hot path: the history only grows.
+  // The history only grows: the snapshot takes the new records. The best setup is built
+  // before taking the lock, so the GUI thread never waits for it.
   const auto& history = opt.history();
   std::optional<rollout::Setup> best;
   if (opt.has_best()) best = opt.best_setup();
@@ -127,6 +130,7 @@ void OptimizerRunner::publish(const optimize::GaitOptimizer& opt, RunState state
   // A pause asked for during the generation stays a pause.
   if (state == RunState::Running && pause_requested_) state = RunState::Paused;
   s.state = state;
+  s.working = false;
   s.error = error;
   ++s.version;
 }

@@ -26,6 +26,7 @@ const char* run_state_name(RunState s);
 
 struct OptimizerSnapshot {
   RunState state = RunState::Idle;
+  bool working = false;                    // the worker is inside a generation now
   std::uint64_t version = 0;               // grows with every update
   std::vector<std::string> free_names;
   // Every roll-out so far, in evaluation order (the points of Fig. 4).

@@ -29,11 +29,15 @@ bool matches(const std::string& name, const char* filter) {
 void GuiApp::draw_tabs_window() {
   if (begin_fixed_window("Analysis", layout_.tabs, ImGuiWindowFlags_NoTitleBar)) {
     if (ImGui::BeginTabBar("##right_tabs")) {
-      if (ImGui::BeginTabItem("Plots")) {
+      const bool plots = ImGui::BeginTabItem("Plots");
+      note("tab.plots");
+      if (plots) {
         draw_plots_panel();
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Optimizer")) {
+      const bool optimizer = ImGui::BeginTabItem("Optimizer");
+      note("tab.optimizer");
+      if (optimizer) {
         draw_optimizer_panel();
         ImGui::EndTabItem();
       }
@@ -51,6 +55,7 @@ void GuiApp::draw_optimizer_panel() {
   // Controls first: they are what one reaches for while a run goes on.
   ImGui::BeginDisabled(active);
   if (ImGui::Button("Start")) start_optimizer();
+  note("optimizer.start");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!active);
@@ -59,17 +64,21 @@ void GuiApp::draw_optimizer_panel() {
   } else if (ImGui::Button("Pause")) {
     runner_->pause();
   }
+  note("optimizer.pause");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("between generations");
   ImGui::SameLine();
   if (ImGui::Button("Stop")) runner_->stop();
+  note("optimizer.stop");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("after the current generation");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!s.best);
   bool preview = previewing_;
   if (ImGui::Checkbox("Preview best", &preview)) preview_best(preview);
+  note("optimizer.preview");
   ImGui::SameLine();
   if (ImGui::Button("Apply")) apply_best();
+  note("optimizer.apply");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("make the best candidate the current parameters (Ctrl+Z undoes it)");
   ImGui::EndDisabled();
@@ -80,7 +89,8 @@ void GuiApp::draw_optimizer_panel() {
   const auto& r = s.report;
   const int budget = std::max(r.budget, 1);
   char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "%s: %d / %d roll-outs", run_state_name(s.state), r.evaluations, r.budget);
+  std::snprintf(overlay, sizeof overlay, "%s%s: %d / %d roll-outs", run_state_name(s.state),
+                s.state == RunState::Paused && s.working ? " after this generation" : "", r.evaluations, r.budget);
   ImGui::ProgressBar(float(std::min(1.0, double(r.evaluations) / budget)), ImVec2(-FLT_MIN, 0), overlay);
   if (s.generations > 0)
     ImGui::Text("gen %d  best %.4g  sigma %.3g  %.1f eval/s  stage %d", r.generation, s.best_cost, r.sigma,

@@ -83,6 +83,7 @@ void GuiApp::draw_params_panel() {
   const float fs = ImGui::GetFontSize();
   ImGui::BeginDisabled(!history_.can_undo() && setup_ == committed_);
   if (ImGui::SmallButton("Undo")) undo();
+  note("params.undo");
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Z  %s", history_.undo_label().c_str());
   ImGui::SameLine();

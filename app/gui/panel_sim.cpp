@@ -22,12 +22,15 @@ void GuiApp::draw_sim_window() {
   }
   const float fs = ImGui::GetFontSize();
   if (ImGui::Button(live_->playing() ? "Pause" : "Play", ImVec2(4.2f * fs, 0))) live_->set_playing(!live_->playing());
+  note("sim.play");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Space");
   ImGui::SameLine();
   if (ImGui::Button("Step")) live_->single_step();
+  note("sim.step");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("one control period (2.5 ms)");
   ImGui::SameLine();
   if (ImGui::Button("Reset")) live_->reset();
+  note("sim.reset");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("R: back to the standing start (terrain stays)");
   ImGui::SameLine();
   float speed = float(live_->speed());
@@ -87,9 +90,11 @@ void GuiApp::draw_sim_window() {
   if (ImGui::SmallButton("right")) live_->push_for(-kPushForce_n * left, kPushSeconds);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%.0f N for %.2f s; or drag the robot in the viewport", kPushForce_n, kPushSeconds);
   if (ImGui::SmallButton("drop obstacle")) live_->drop_obstacle();
+  note("sim.obstacle");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a 6 cm step across the path, 0.7 m ahead");
   ImGui::SameLine();
   if (ImGui::SmallButton("slippery plank")) live_->lay_plank();
+  note("sim.plank");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("friction 0.1, 1.2 m long, 1 m ahead");
   ImGui::SameLine();
   ImGui::BeginDisabled(live_->sim().world().terrain().empty());

@@ -1,0 +1,13 @@
+# GUI tests (not UNIT: they need pronk_render's OSMesa and the GUI library). The headless
+# ones drive the real ImGui UI in an OSMesa context; the smoke test opens the real window
+# under Xvfb.
+if(TARGET pronk_gui)
+  pronk_add_test(test_gui_logic
+    SOURCES gui/test_gait_drag.cpp gui/test_edit_history.cpp gui/test_live_sim.cpp gui/test_optimizer_runner.cpp
+    LIBS pronk_gui)
+  pronk_add_test(test_gui_headless SOURCES gui/headless_gui.cpp gui/test_gui_headless.cpp LIBS pronk_gui)
+endif()
+if(TARGET pronk)
+  pronk_add_test(test_gui_smoke SOURCES gui/test_gui_smoke.cpp LIBS pronk_render)
+  add_dependencies(test_gui_smoke pronk)
+endif()
