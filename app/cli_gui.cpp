@@ -19,6 +19,8 @@ struct GuiArgs {
   int frames = 0;
   std::string screenshot;
   int benchmark_frames = 0;
+  bool benchmark_phases = false;
+  bool no_shadows = false;
   bool optimize = false;
   int threads = 1;
   int budget = 0;
@@ -66,6 +68,8 @@ int run(const GuiArgs& a) {
   o.frames = a.frames;
   o.screenshot = a.screenshot;
   o.benchmark_frames = a.benchmark_frames;
+  o.benchmark_phases = a.benchmark_phases;
+  o.shadows = !a.no_shadows;
   o.optimize = a.optimize;
   o.optimizer_threads = a.threads;
   o.optimizer_budget = a.budget;
@@ -83,6 +87,9 @@ void add_gui_command(CLI::App& app) {
   cmd->add_option("--screenshot", args->screenshot, "write the last frame as a PNG (with --frames)");
   cmd->add_option("--benchmark-frames", args->benchmark_frames,
                   "measure N frames after 60 warm-up frames, print the frame rate, close");
+  cmd->add_flag("--benchmark-phases", args->benchmark_phases,
+               "with --benchmark-frames: also time each phase of a frame (waiting for GL after each)");
+  cmd->add_flag("--no-shadows", args->no_shadows, "no sun shadows in the viewport (View menu: Shadows)");
   cmd->add_flag("--optimize", args->optimize, "start the optimizer at once with the preset's settings");
   cmd->add_option("--threads", args->threads, "optimizer worker threads (default 1)");
   cmd->add_option("--budget", args->budget, "optimizer roll-out budget (default: the preset's)");

@@ -56,6 +56,8 @@ std::string GuiApp::title() const {
 
 void GuiApp::edit(std::string label) { edit_label_ = std::move(label); }
 
+void GuiApp::set_shadows(bool on) { scene_view_->set_shadows(on); }
+
 void GuiApp::note(const char* id) { item_rects_[id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
 
 std::optional<ImVec2> GuiApp::item_centre(const std::string& id) const {

@@ -77,6 +77,9 @@ class GuiApp {
   const std::string& optimizer_error() const { return opt_error_; }
   const std::string& status() const { return status_; }
 
+  // Sun shadows in the viewport (View menu).
+  void set_shadows(bool on);
+
   // Where a named control was drawn in the last frame ("optimizer.start", "tab.optimizer",
   // ...: see the note() calls), for the headless tests' mouse; nullopt if not drawn.
   std::optional<ImVec2> item_centre(const std::string& id) const;

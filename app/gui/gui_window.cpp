@@ -8,14 +8,18 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "gui/draw_data_merge.h"
 #include "gui/gui_app.h"
 #include "gui/gui_style.h"
+#include "gui/window_frame.h"
 #include "gui/keys.h"
 #include "model/robot_model.h"
 #include "preset/preset.h"
@@ -32,6 +36,17 @@ static_assert(keys::kSpace == GLFW_KEY_SPACE && keys::kR == GLFW_KEY_R && keys::
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double load_average() {
+  double l[1] = {0};
+  return getloadavg(l, 1) == 1 ? l[0] : -1.0;
+}
 
 std::string g_glfw_error;
 void on_glfw_error(int, const char* description) { g_glfw_error = description ? description : ""; }
@@ -58,6 +73,7 @@ struct FrameStats {
   // Where the measured frames went [s]: simulation and UI, the 3-D view, ImGui's drawing,
   // the buffer swap (GL work is finished before each clock reading when measuring).
   double ui_s = 0, scene_s = 0, imgui_s = 0, swap_s = 0;
+  double cpu_start_s = 0, cpu_end_s = 0;  // of the whole process (llvmpipe's and the optimizer's threads too)
   double sim_start_s = 0, sim_end_s = 0;
   int evals_start = 0, evals_end = 0;
 };
@@ -78,8 +94,11 @@ void print_benchmark(const FrameStats& st, const GuiApp& app, int width, int hei
                 st.evals_end - st.evals_start, threads, threads == 1 ? "" : "s",
                 run_state_name(app.optimizer_snapshot().state));
   const double n = double(f.size());
-  std::printf("  per frame: simulation + UI %.2f ms, 3-D view %.2f ms, ImGui drawing %.2f ms, swap %.2f ms\n",
-              1000 * st.ui_s / n, 1000 * st.scene_s / n, 1000 * st.imgui_s / n, 1000 * st.swap_s / n);
+  if (st.ui_s > 0)
+    std::printf("  per frame (GL finished after each phase): simulation + UI %.2f ms, 3-D view %.2f ms, ImGui drawing %.2f ms, swap %.2f ms\n",
+                1000 * st.ui_s / n, 1000 * st.scene_s / n, 1000 * st.imgui_s / n, 1000 * st.swap_s / n);
+  std::printf("  CPU: %.1f ms per frame over all threads of the process; load average %.2f at the end\n",
+              1000 * (st.cpu_end_s - st.cpu_start_s) / n, load_average());
   std::printf("  GL: %s, %s\n", render::gl_version_string().c_str(), render::gl_renderer_string().c_str());
 }
 
@@ -128,6 +147,7 @@ int run_gui_window(const GuiWindowOptions& opt) {
       GuiApp app(robot, preset, opt.preset, opt.presets_dir);
       DrawDataMerger merger;
       app.set_optimizer_threads(opt.optimizer_threads);
+      app.set_shadows(opt.shadows);
       if (opt.optimizer_budget > 0) app.optimization_settings().evaluations = opt.optimizer_budget;
       if (opt.optimize) {
         app.start_optimizer();
@@ -151,11 +171,12 @@ int run_gui_window(const GuiWindowOptions& opt) {
         if (frame == 0 || dt <= 0) dt = 1.0 / 60.0;
         if (frame == warmup && opt.benchmark_frames > 0) {
           stats.sim_start_s = app.live().time_s();
+          stats.cpu_start_s = process_cpu_s();
           stats.evals_start = app.optimizer_snapshot().report.evaluations;
         }
         if (frame > warmup && opt.benchmark_frames > 0) stats.frame_s.push_back(dt);
 
-        const bool measuring = opt.benchmark_frames > 0 && frame >= warmup;
+        const bool measuring = opt.benchmark_phases && opt.benchmark_frames > 0 && frame >= warmup;
         auto lap = [&, t0 = Clock::now()](double& acc) mutable {
           if (!measuring) return;
           glFinish();
@@ -175,7 +196,8 @@ int run_gui_window(const GuiWindowOptions& opt) {
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window, &fw, &fh);
         glViewport(0, 0, fw, fh);
-        glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+        const ImVec4 bg = clear_color();
+        glClearColor(bg.x, bg.y, bg.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         app.present_scene(fh);
         ImGui_ImplOpenGL3_RenderDrawData(merger.merge(ImGui::GetDrawData()));
@@ -196,6 +218,7 @@ int run_gui_window(const GuiWindowOptions& opt) {
             // The last frame's time is taken when it ends.
             stats.frame_s.push_back(std::chrono::duration<double>(Clock::now() - last).count());
             stats.sim_end_s = app.live().time_s();
+            stats.cpu_end_s = process_cpu_s();
             stats.evals_end = app.optimizer().snapshot().report.evaluations;
             print_benchmark(stats, app, fw, fh, opt.optimize, opt.optimizer_threads);
           }

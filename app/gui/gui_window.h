@@ -14,6 +14,8 @@ struct GuiWindowOptions {
   int frames = 0;                     // > 0: close after this many frames (no questions)
   std::filesystem::path screenshot;   // PNG of the last frame (needs frames > 0)
   int benchmark_frames = 0;           // > 0: measure this many frames after a warm-up, print fps, close
+  bool benchmark_phases = false;      // also time each phase of a frame (waits for GL after each)
+  bool shadows = true;
   bool optimize = false;              // start the optimizer at once (with the preset's settings)
   int optimizer_threads = 1;
   int optimizer_budget = 0;           // > 0: overrides the preset's roll-out budget

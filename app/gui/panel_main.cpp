@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "gui/gui_app.h"
+#include "gui/scene_view.h"
 
 namespace pronk::gui {
 
@@ -43,6 +44,8 @@ void GuiApp::draw_menu_bar() {
     if (ImGui::MenuItem("Reset the view")) camera_.reset_view(live_->sim().state().base_pose.translation());
     ImGui::MenuItem("Contact forces", nullptr, &scene_options_.force_arrows);
     ImGui::MenuItem("Foot trails", nullptr, &scene_options_.foot_trails);
+    bool shadows = scene_view_->shadows();
+    if (ImGui::MenuItem("Shadows", nullptr, &shadows)) set_shadows(shadows);
     ImGui::EndMenu();
   }
   // Right: the preset, its unsaved-changes mark, the frame rate.

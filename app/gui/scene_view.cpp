@@ -14,6 +14,7 @@ struct SceneView::Impl {
   std::unique_ptr<render::SceneRenderer> renderer;
   GLuint fbo = 0, color = 0, depth = 0;
   int width = 0, height = 0;
+  bool shadows = true;
 
   void resize(int w, int h) {
     if (!fbo) {
@@ -61,6 +62,7 @@ void SceneView::render(const render::Scene& scene, const render::Camera& camera,
     // Multisampled edges cost llvmpipe most of a frame: the live view goes without them
     // to keep 60 frames a second (screenshots of the window show the same picture).
     settings.msaa_samples = 0;
+    settings.shadows = d.shadows;
     d.renderer = std::make_unique<render::SceneRenderer>(settings);
   }
   if (width != d.width || height != d.height) d.resize(width, height);
@@ -80,6 +82,14 @@ void SceneView::blit_to(int x, int y) const {
   glBlitFramebuffer(0, 0, d.width, d.height, x, y, x + d.width, y + d.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(draw_fbo));
 }
+
+void SceneView::set_shadows(bool on) {
+  if (on == impl_->shadows) return;
+  impl_->shadows = on;
+  impl_->renderer.reset();  // made again with the new settings at the next render
+}
+
+bool SceneView::shadows() const { return impl_->shadows; }
 
 void* SceneView::texture_id() const { return reinterpret_cast<void*>(static_cast<std::uintptr_t>(impl_->color)); }
 int SceneView::width() const { return impl_->width; }

@@ -17,6 +17,10 @@ class SceneView {
   SceneView(const SceneView&) = delete;
   SceneView& operator=(const SceneView&) = delete;
 
+  // Sun shadows on or off (on by default); they cost llvmpipe a shadow pass per frame.
+  void set_shadows(bool on);
+  bool shadows() const;
+
   // Draws the scene into the texture, resized to width x height (at least 1 x 1).
   void render(const render::Scene& scene, const render::Camera& camera, int width, int height);
   // Copies the picture into the framebuffer bound now with its lower left corner at

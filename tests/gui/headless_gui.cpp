@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "gui/gui_style.h"
+#include "gui/window_frame.h"
 #include "gui/keys.h"
 #include "preset/preset.h"
 
@@ -56,7 +57,8 @@ void HeadlessGui::frame(double dt) {
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width_, height_);
-  glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+  const ImVec4 bg = gui::clear_color();
+  glClearColor(bg.x, bg.y, bg.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   app_->present_scene(height_);
   ImGui_ImplOpenGL3_RenderDrawData(merger_->merge(ImGui::GetDrawData()));
