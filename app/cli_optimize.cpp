@@ -187,6 +187,9 @@ int run_optimize(const OptimizeOptions& opt) {
         return 1;
       }
       optimizer->restore(nlohmann::json::parse(in));
+      if (opt.evals != 0 && opt.evals != optimizer->settings().evaluations && !opt.quiet)
+        std::printf("resuming %s: the run keeps its budget of %d roll-outs (--evals %d ignored)\n", opt.resume.c_str(),
+                    optimizer->settings().evaluations, opt.evals);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pronk optimize: %s\n", e.what());
@@ -197,7 +200,7 @@ int run_optimize(const OptimizeOptions& opt) {
   const double start_cost = optimizer->start_cost().total;
   if (!opt.quiet) {
     std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %d threads, seed %.0f\n", names.size(),
-                opt.preset.c_str(), settings.evaluations, settings.rollout_seconds,
+                opt.preset.c_str(), optimizer->settings().evaluations, settings.rollout_seconds,
                 optimize::Evaluator(opt.threads).threads(), settings.seed);
     std::printf("start cost %.5g\n", start_cost);
   }

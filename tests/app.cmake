@@ -1,4 +1,6 @@
 if(TARGET pronk)
   pronk_add_test(test_cli_info SOURCES app/test_cli_info.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(test_cli_info pronk)
+  pronk_add_test(test_cli_optimize SOURCES app/test_cli_optimize.cpp LIBS pronk_preset)
+  add_dependencies(test_cli_optimize pronk)
 endif()

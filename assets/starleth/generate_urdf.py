@@ -66,7 +66,8 @@ def main():
     out.append(visual(f'<box size="{sx:g} {sy:g} {sz:g}"/>', material="shell"))
     # Battery and electronics boxes on top make the heading readable in videos.
     out.append(visual('<box size="0.30 0.20 0.05"/>', xyz=f"-0.05 0 {sz/2+0.025:g}", material="dark"))
-    out.append(visual('<box size="0.06 0.22 0.06"/>', xyz=f"{sx/2-0.03:g} 0 0.02", material="dark"))
+    # 5 mm proud of the shell so the two front faces do not fight in the depth buffer.
+    out.append(visual('<box size="0.06 0.22 0.06"/>', xyz=f"{sx/2-0.025:g} 0 0.02", material="dark"))
     out.append(collision(f'<box size="{sx:g} {sy:g} {sz:g}"/>'))
     out.append('  </link>\n')
 

@@ -22,7 +22,7 @@
       <material name="dark"/>
     </visual>
     <visual>
-      <origin xyz="0.27 0 0.02" rpy="0 0 0"/>
+      <origin xyz="0.275 0 0.02" rpy="0 0 0"/>
       <geometry><box size="0.06 0.22 0.06"/></geometry>
       <material name="dark"/>
     </visual>

@@ -162,6 +162,9 @@ void GaitOptimizer::restore(const nlohmann::json& j) {
       throw CmaesError("checkpoint stage " + std::to_string(stage) + " is outside the curriculum");
     const auto best = j.at("best_x").get<std::vector<double>>();
     cmaes_ = std::move(cmaes);
+    // The restored run keeps its own budget.
+    settings_.evaluations = static_cast<int>(cmaes_->options().max_evaluations);
+    report_.budget = settings_.evaluations;
     stage_ = stage;
     best_x_ = Eigen::Map<const Eigen::VectorXd>(best.data(), static_cast<Eigen::Index>(best.size()));
     best_cost_ = j.at("best_cost").get<double>();
