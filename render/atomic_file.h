@@ -1,30 +1,24 @@
 #pragma once
-// AtomicFile: the temporary name an output file is written under, in the same folder as
-// the final path, renamed onto it by commit(). Destroying an uncommitted AtomicFile
-// removes the temporary file, so a failed or interrupted write leaves nothing behind.
+// Output files of the renderer (PNGs, videos) are written atomically with io::AtomicFile:
+// under a hidden temporary name in the same folder, renamed onto the final path by
+// commit(), removed if never committed. Here its failures are RenderErrors, which is what
+// pronk render reports.
 #include <filesystem>
+
+#include "io/atomic_file.h"
+#include "render/render_error.h"
 
 namespace pronk::render {
 
-class AtomicFile {
+class AtomicFile : public io::AtomicFile {
  public:
-  explicit AtomicFile(std::filesystem::path final_path);
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  const std::filesystem::path& temp_path() const { return temp_; }
-  const std::filesystem::path& final_path() const { return final_; }
+  using io::AtomicFile::AtomicFile;
   // Renames the temporary file onto the final path; throws RenderError if that fails.
   void commit();
-
- private:
-  std::filesystem::path final_, temp_;
-  bool committed_ = false;
 };
 
 // Throws RenderError with a clear message if `path` cannot be created: its folder is
-// missing or not writable, or the path is a folder. Creates and removes a probe file.
+// missing or not writable, or the path is a folder.
 void check_writable(const std::filesystem::path& path);
 
 }  // namespace pronk::render

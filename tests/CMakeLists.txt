@@ -5,6 +5,10 @@ include(GoogleTest)
 
 function(pronk_add_test name)
   cmake_parse_arguments(T "UNIT" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  # The sanitizer build runs only the fast unit tests; it need not compile the others.
+  if(PRONK_SANITIZE AND NOT T_UNIT)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}"
