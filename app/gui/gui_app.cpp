@@ -226,6 +226,7 @@ bool GuiApp::request_close() {
 void GuiApp::start_optimizer() {
   opt_error_.clear();
   previewing_ = false;
+  show_optimizer_tab_ = true;
   try {
     runner_->start(setup_, opt_settings_, opt_threads_);
   } catch (const std::exception& e) {

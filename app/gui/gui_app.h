@@ -149,6 +149,7 @@ class GuiApp {
   int opt_threads_ = 1;
   std::string opt_error_;
   bool previewing_ = false;
+  bool show_optimizer_tab_ = false;  // once, when a run starts
   char free_filter_[64] = "";
   char param_filter_[64] = "";
 

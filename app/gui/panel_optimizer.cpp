@@ -35,7 +35,9 @@ void GuiApp::draw_tabs_window() {
         draw_plots_panel();
         ImGui::EndTabItem();
       }
-      const bool optimizer = ImGui::BeginTabItem("Optimizer");
+      const bool optimizer =
+          ImGui::BeginTabItem("Optimizer", nullptr, show_optimizer_tab_ ? ImGuiTabItemFlags_SetSelected : 0);
+      show_optimizer_tab_ = false;
       note("tab.optimizer");
       if (optimizer) {
         draw_optimizer_panel();
@@ -115,7 +117,7 @@ void GuiApp::draw_optimizer_panel() {
   PlotOptions po;
   po.x_min = 0.5f;
   po.x_max = float(std::max<std::size_t>(s.costs.size(), 8)) + 0.5f;
-  po.log_y = true;
+  po.symlog_y = true;  // falls cost 1000s, rewards can make a cost negative
   line_plot("cost per roll-out", ImVec2(0, 9.5f * fs), series, {}, po);
 
   // Settings (apply to the next Start).
@@ -155,7 +157,9 @@ void GuiApp::draw_optimizer_panel() {
           ImGui::TableNextRow();
           ImGui::TableSetColumnIndex(0);
           bool on = ticked;
-          if (ImGui::Checkbox(name.c_str(), &on)) {
+          const bool toggled = ImGui::Checkbox(name.c_str(), &on);
+          if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nvalid: %s", name.c_str(), range.to_string().c_str());
+          if (toggled) {
             if (on) {
               optimize::FreeParam f{name, range.typical_lower, range.typical_upper};
               if (!range.contains(f.lower)) f.lower = std::nextafter(range.lower, range.upper);

@@ -4,12 +4,25 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <utility>
 
 namespace pronk::gui {
 
 namespace {
 
-float to_axis(float v, bool log_y) { return log_y ? std::log10(v) : v; }
+enum class Scale { Linear, Log, SymLog };
+
+float to_axis(float v, Scale s) {
+  switch (s) {
+    case Scale::Log: return std::log10(v);
+    case Scale::SymLog: return std::copysign(std::log10(1.0f + std::abs(v)), v);
+    default: return v;
+  }
+}
+
+// Whether v can be drawn on the scale.
+bool drawable(float v, Scale s) { return std::isfinite(v) && (s != Scale::Log || v > 0); }
 
 // A tick step of 1, 2 or 5 times a power of ten, about `count` ticks over `range`.
 float tick_step(float range, int count) {
@@ -25,6 +38,7 @@ float tick_step(float range, int count) {
 void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> series, std::span<const PlotLine> lines,
                const PlotOptions& o) {
   if (size.x <= 0) size.x = ImGui::GetContentRegionAvail().x;
+  const Scale scale = o.log_y ? Scale::Log : o.symlog_y ? Scale::SymLog : Scale::Linear;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImGui::Dummy(size);
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -39,14 +53,14 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
       for (std::size_t i = 0; i < s.y.size(); ++i) {
         if (s.x[i] < o.x_min || s.x[i] > o.x_max) continue;
         const float v = s.y[i];
-        if (!std::isfinite(v) || (o.log_y && v <= 0)) continue;
-        lo = std::min(lo, to_axis(v, o.log_y));
-        hi = std::max(hi, to_axis(v, o.log_y));
+        if (!drawable(v, scale)) continue;
+        lo = std::min(lo, to_axis(v, scale));
+        hi = std::max(hi, to_axis(v, scale));
       }
     for (const auto& l : lines)
-      if (!o.log_y || l.y > 0) {
-        lo = std::min(lo, to_axis(l.y, o.log_y));
-        hi = std::max(hi, to_axis(l.y, o.log_y));
+      if (drawable(l.y, scale)) {
+        lo = std::min(lo, to_axis(l.y, scale));
+        hi = std::max(hi, to_axis(l.y, scale));
       }
     if (!std::isfinite(lo)) lo = 0, hi = 1;
     if (hi - lo < 1e-6f) lo -= 0.5f, hi += 0.5f;
@@ -54,8 +68,8 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
     lo -= pad;
     hi += pad;
   } else {
-    lo = to_axis(o.y_min, o.log_y);
-    hi = to_axis(o.y_max, o.log_y);
+    lo = to_axis(o.y_min, scale);
+    hi = to_axis(o.y_max, scale);
   }
 
   const float left = p0.x + 3.6f * fs, right = p1.x - 0.4f * fs;
@@ -76,21 +90,48 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
 
   // Grid and tick labels.
   draw->PushClipRect(p0, p1, true);
-  const float step = o.log_y ? 1.0f : tick_step(hi - lo, 4);
+  // Grid lines with labels; a label too close to the one below it is left out.
+  std::vector<std::pair<float, std::string>> ticks;
   char buf[32];
-  for (float t = std::ceil(lo / step) * step; t <= hi; t += step) {
+  if (scale == Scale::Linear) {
+    const float step = tick_step(hi - lo, 4);
+    for (float t = std::ceil(lo / step) * step; t <= hi; t += step) {
+      std::snprintf(buf, sizeof buf, "%g", std::abs(t) < step * 1e-3f ? 0.0f : t);
+      ticks.emplace_back(t, buf);
+    }
+  } else if (scale == Scale::Log) {
+    for (float t = std::ceil(lo); t <= hi; t += 1.0f) {
+      std::snprintf(buf, sizeof buf, "1e%d", int(std::lround(t)));
+      ticks.emplace_back(t, buf);
+    }
+  } else {
+    // 0 and the powers of ten on either side, at their places on the scale.
+    for (int k = -1; k <= 12; ++k)
+      for (float sign : {1.0f, -1.0f}) {
+        if (k < 0 && sign < 0) continue;
+        const float v = k < 0 ? 0.0f : sign * std::pow(10.0f, float(k));
+        if (k < 0) std::snprintf(buf, sizeof buf, "0");
+        else if (k <= 2) std::snprintf(buf, sizeof buf, "%g", v);
+        else std::snprintf(buf, sizeof buf, "%se%d", sign < 0 ? "-1" : "1", k);
+        ticks.emplace_back(to_axis(v, scale), buf);
+      }
+    std::sort(ticks.begin(), ticks.end());
+  }
+  float last_label_y = 1e30f;
+  for (const auto& [t, label] : ticks) {
+    if (t < lo || t > hi) continue;
     const float y = Y(t);
     draw->AddLine(ImVec2(left, y), ImVec2(right, y), IM_COL32(60, 64, 72, 255));
-    if (o.log_y) std::snprintf(buf, sizeof buf, "1e%d", int(std::lround(t)));
-    else std::snprintf(buf, sizeof buf, "%g", std::abs(t) < step * 1e-3f ? 0.0f : t);
-    draw->AddText(ImVec2(p0.x + 0.3f * fs, y - 0.5f * fs), IM_COL32(160, 165, 175, 255), buf);
+    if (last_label_y - y < 1.05f * fs) continue;
+    draw->AddText(ImVec2(p0.x + 0.3f * fs, y - 0.5f * fs), IM_COL32(160, 165, 175, 255), label.c_str());
+    last_label_y = y;
   }
   draw->PopClipRect();
 
   draw->PushClipRect(ImVec2(left, top), ImVec2(right, bottom), true);
   for (const auto& l : lines) {
-    if (o.log_y && l.y <= 0) continue;
-    const float y = Y(to_axis(l.y, o.log_y));
+    if (!drawable(l.y, scale)) continue;
+    const float y = Y(to_axis(l.y, scale));
     draw->AddLine(ImVec2(left, y), ImVec2(right, y), l.color, 1.0f);
     if (*l.label) draw->AddText(ImVec2(left + 0.3f * fs, y - fs), l.color, l.label);
   }
@@ -100,8 +141,8 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
     if (s.points) {
       // Small squares: two triangles each (llvmpipe pays per triangle).
       for (std::size_t i = 0; i < s.y.size(); ++i) {
-        if (!std::isfinite(s.y[i]) || (o.log_y && s.y[i] <= 0)) continue;
-        const ImVec2 p(X(s.x[i]), Y(to_axis(s.y[i], o.log_y)));
+        if (!drawable(s.y[i], scale)) continue;
+        const ImVec2 p(X(s.x[i]), Y(to_axis(s.y[i], scale)));
         draw->AddRectFilled(ImVec2(p.x - 1.5f, p.y - 1.5f), ImVec2(p.x + 1.5f, p.y + 1.5f), s.color);
       }
       continue;
@@ -121,8 +162,8 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
       }
     };
     for (std::size_t i = 0; i < s.y.size(); ++i) {
-      if (!std::isfinite(s.y[i]) || (o.log_y && s.y[i] <= 0)) continue;
-      const float px = 2.0f * std::floor(0.5f * X(s.x[i])), py = Y(to_axis(s.y[i], o.log_y));
+      if (!drawable(s.y[i], scale)) continue;
+      const float px = 2.0f * std::floor(0.5f * X(s.x[i])), py = Y(to_axis(s.y[i], scale));
       if (px != col) {
         flush();
         col = px;

@@ -30,6 +30,9 @@ struct PlotOptions {
   bool auto_y = true;              // fit y to the data (and the limit lines)
   float y_min = 0, y_max = 1;      // used when !auto_y
   bool log_y = false;              // log10 scale; values <= 0 are not drawn
+  // sign(v) log10(1 + |v|): orders of magnitude on both sides of 0, for costs that run
+  // from a fall's 1000s down to a reward's negative values. Ignored with log_y.
+  bool symlog_y = false;
 };
 
 // Draws the plot, `size` pixels (width <= 0: the remaining width), and advances the cursor.
