@@ -97,15 +97,24 @@ void GuiApp::draw_params_panel() {
   if (previewing_) ImGui::TextColored(ImVec4(0.5f, 0.85f, 1.0f, 1.0f), "previewing the optimizer's best: edits wait");
   if (!setup_error_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "not applied: %s", setup_error_.c_str());
 
+  // One visit per frame: every scalar with its group (the visitor builds the names).
+  struct Row {
+    std::string name;
+    double* value;
+    param::Range range;
+    int group;
+  };
+  std::vector<Row> rows;
+  rows.reserve(160);
+  setup_.visit([&](std::string_view name, double& v, const param::Range& r) {
+    if (contains_text(name, param_filter_)) rows.push_back({std::string(name), &v, r, group_of(name)});
+  });
+
   ImGui::BeginChild("##params_scroll", ImVec2(0, 0), false);
   const auto& g = groups();
   for (std::size_t gi = 0; gi < g.size(); ++gi) {
     // Only groups with a parameter passing the filter; open while filtering.
-    bool any = false;
-    setup_.visit([&](std::string_view name, const double&, const param::Range&) {
-      any = any || (group_of(name) == int(gi) && contains_text(name, param_filter_));
-    });
-    if (!any) continue;
+    if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.group == int(gi); })) continue;
     if (*param_filter_) ImGui::SetNextItemOpen(true, ImGuiCond_Always);
     else ImGui::SetNextItemOpen(g[gi].open, ImGuiCond_Once);
     if (!ImGui::CollapsingHeader(g[gi].title)) continue;
@@ -113,16 +122,18 @@ void GuiApp::draw_params_panel() {
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed, 8.6f * fs);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("reset", ImGuiTableColumnFlags_WidthFixed, 1.3f * fs);
-    setup_.visit([&](std::string_view name, double& v, const param::Range& r) {
-      if (group_of(name) != int(gi) || !contains_text(name, param_filter_)) return;
-      const std::string full(name);
+    for (const Row& row : rows) {
+      if (row.group != int(gi)) continue;
+      double& v = *row.value;
+      const param::Range& r = row.range;
+      const std::string& full = row.name;
       const auto pv = preset_values_.find(full);
       const double preset_value = pv == preset_values_.end() ? v : pv->second;
       ImGui::PushID(full.c_str());
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       ImGui::AlignTextToFramePadding();
-      ImGui::TextUnformatted(short_name(name).c_str());
+      ImGui::TextUnformatted(short_name(full).c_str());
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nvalid: %s\npreset: %.6g", full.c_str(), r.to_string().c_str(), preset_value);
       ImGui::TableSetColumnIndex(1);
@@ -149,7 +160,7 @@ void GuiApp::draw_params_panel() {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("back to the preset's %.6g", preset_value);
       }
       ImGui::PopID();
-    });
+    }
     ImGui::EndTable();
   }
   ImGui::EndChild();
