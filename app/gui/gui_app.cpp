@@ -89,8 +89,6 @@ void GuiApp::frame(double wall_dt_s) {
   if (runner_->version() != opt_snapshot_.version) opt_snapshot_ = runner_->snapshot();
 
   handle_shortcuts();
-  live_->advance(wall_dt_s);
-  trails_.add(live_->sim().state());
 
   const ImGuiIO& io = ImGui::GetIO();
   item_rects_.clear();  // they are of this frame's items only
@@ -106,6 +104,11 @@ void GuiApp::frame(double wall_dt_s) {
 
   record_finished_edits();
   sync_live_setup();
+}
+
+void GuiApp::advance(double wall_dt_s) {
+  live_->advance(wall_dt_s);
+  trails_.add(live_->sim().state());
 }
 
 void GuiApp::handle_shortcuts() {

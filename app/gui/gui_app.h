@@ -3,6 +3,8 @@
 // window system. The GLFW window (gui_window.cpp) and the headless tests (an OSMesa
 // context with injected mouse and keys) both call, per frame:
 //   ImGui::NewFrame(); app.frame(dt); app.render_scene(); ImGui::Render(); <draw ImGui>
+// then, once the frame's GL commands are flushed and before the buffer swap waits for
+// them, app.advance(dt): the physics steps run while llvmpipe's threads rasterize.
 // It owns the edited parameters (the preset's Setup), their undo history, the live
 // simulation, the optimizer thread and the panels' state.
 #include <filesystem>
@@ -36,9 +38,12 @@ class GuiApp {
   GuiApp(const GuiApp&) = delete;
   GuiApp& operator=(const GuiApp&) = delete;
 
-  // One frame between ImGui::NewFrame() and ImGui::Render(): the shortcuts, the live
-  // simulation moved on by wall_dt_s (times the speed factor), every window.
+  // One frame between ImGui::NewFrame() and ImGui::Render(): the shortcuts and every
+  // window, showing the state the last advance() left.
   void frame(double wall_dt_s);
+  // The live simulation moved on by wall_dt_s times the speed factor (at most a capped
+  // number of physics steps).
+  void advance(double wall_dt_s);
   // The viewport's 3-D picture of this frame, into its texture (the GL context current).
   // Call after frame() and before drawing ImGui's draw data.
   void render_scene();

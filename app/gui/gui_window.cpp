@@ -72,7 +72,7 @@ struct FrameStats {
   std::vector<double> frame_s;
   // Where the measured frames went [s]: simulation and UI, the 3-D view, ImGui's drawing,
   // the buffer swap (GL work is finished before each clock reading when measuring).
-  double ui_s = 0, scene_s = 0, imgui_s = 0, swap_s = 0;
+  double ui_s = 0, scene_s = 0, imgui_s = 0, advance_s = 0, swap_s = 0;
   double cpu_start_s = 0, cpu_end_s = 0;  // of the whole process (llvmpipe's and the optimizer's threads too)
   double sim_start_s = 0, sim_end_s = 0;
   int evals_start = 0, evals_end = 0;
@@ -95,8 +95,9 @@ void print_benchmark(const FrameStats& st, const GuiApp& app, int width, int hei
                 run_state_name(app.optimizer_snapshot().state));
   const double n = double(f.size());
   if (st.ui_s > 0)
-    std::printf("  per frame (GL finished after each phase): simulation + UI %.2f ms, 3-D view %.2f ms, ImGui drawing %.2f ms, swap %.2f ms\n",
-                1000 * st.ui_s / n, 1000 * st.scene_s / n, 1000 * st.imgui_s / n, 1000 * st.swap_s / n);
+    std::printf("  per frame (GL finished after each phase): UI %.2f ms, 3-D view %.2f ms, ImGui drawing %.2f ms, simulation %.2f ms, swap %.2f ms\n",
+                1000 * st.ui_s / n, 1000 * st.scene_s / n, 1000 * st.imgui_s / n, 1000 * st.advance_s / n,
+                1000 * st.swap_s / n);
   std::printf("  CPU: %.1f ms per frame over all threads of the process; load average %.2f at the end\n",
               1000 * (st.cpu_end_s - st.cpu_start_s) / n, load_average());
   std::printf("  GL: %s, %s\n", render::gl_version_string().c_str(), render::gl_renderer_string().c_str());
@@ -202,6 +203,11 @@ int run_gui_window(const GuiWindowOptions& opt) {
         app.present_scene(fh);
         ImGui_ImplOpenGL3_RenderDrawData(merger.merge(ImGui::GetDrawData()));
         lap(stats.imgui_s);
+        // llvmpipe rasterizes the flushed frame on its threads while this one steps the
+        // physics for the next frame; the swap then waits for the pixels.
+        glFlush();
+        app.advance(dt);
+        lap(stats.advance_s);
         const bool last_frame = total_frames > 0 && frame + 1 >= total_frames;
         if (last_frame && !opt.screenshot.empty()) {
           render::write_png(read_window(fw, fh), opt.screenshot);

@@ -62,6 +62,8 @@ void HeadlessGui::frame(double dt) {
   glClear(GL_COLOR_BUFFER_BIT);
   app_->present_scene(height_);
   ImGui_ImplOpenGL3_RenderDrawData(merger_->merge(ImGui::GetDrawData()));
+  glFlush();
+  app_->advance(dt);  // as the window does: the physics while GL finishes the frame
   glFinish();
   ++frames_;
 }

@@ -23,7 +23,8 @@ class HeadlessGui {
   HeadlessGui(int width, int height, const std::string& preset = "walking_trot");
   ~HeadlessGui();
 
-  // One frame of `dt` wall seconds with the input as it is now.
+  // One frame of `dt` wall seconds with the input as it is now (the UI, then the
+  // simulation's advance by dt, as the window's loop does).
   void frame(double dt = kDt);
   void frames(int n, double dt = kDt);
 
