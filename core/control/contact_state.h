@@ -19,7 +19,7 @@ namespace pronk::control {
 enum class LegRole { Support, Swing, SearchingContact, Slipping };
 const char* to_string(LegRole role);
 
-struct ContactParams {
+struct ContactParams : param::Visitable<ContactParams> {
   double early_touchdown_phase = 0.6;   // swing phase after which a contact ends the swing
   double late_liftoff_phase = 0.3;      // swing phase up to which a contact is a late lift-off
   double search_step_m = 0.01;          // late touch-down: lower the foot this much per tick
@@ -27,16 +27,7 @@ struct ContactParams {
   double slip_speed_mps = 0.25;         // horizontal foot speed in contact that counts as slipping
   bool operator==(const ContactParams&) const = default;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     f(std::string_view("early_touchdown_phase"), s.early_touchdown_phase, param::closed(0.0, 1.0));

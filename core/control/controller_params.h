@@ -13,7 +13,7 @@
 
 namespace pronk::control {
 
-struct ForceDistributionParams {
+struct ForceDistributionParams : param::Visitable<ForceDistributionParams> {
   // S = diag(s_force_x, s_force_y, s_force_z, s_torque_x, s_torque_y, s_torque_z), the
   // priorities of the body wrench's components (starleth.md: the trot's); W = w I.
   double s_force_x = 1.0, s_force_y = 1.0, s_force_z = 1.0;
@@ -24,16 +24,7 @@ struct ForceDistributionParams {
   double use_torque_limits = 1.0;      // 1: the (2014) joint torque constraints are on
   bool operator==(const ForceDistributionParams&) const = default;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range weight{0.0, param::kInf, false, false, 0.1, 50.0};
@@ -51,7 +42,7 @@ struct ForceDistributionParams {
   }
 };
 
-struct ControllerParams {
+struct ControllerParams : param::Visitable<ControllerParams> {
   VirtualModelGains vmc;
   ForceDistributionParams force;
   LegControlParams legs;
@@ -59,20 +50,11 @@ struct ControllerParams {
   double control_rate_hz = 400.0;   // starleth.md: 2.5 ms
   bool operator==(const ControllerParams&) const = default;
 
-  // Names: "vmc.kp_pitch", "force.s_torque_x", "legs.kp_hfe", "contact.slip_speed_mps",
-  // "control_rate_hz" (the preset section prefixes them with "control.").
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
   std::vector<param::FieldError> validate(std::string_view prefix = "control.") const;
 
- private:
+  // Names: "vmc.kp_pitch", "force.s_torque_x", "legs.kp_hfe", "contact.slip_speed_mps",
+  // "control_rate_hz" (the preset section prefixes them with "control.").
+  // (visited through param::Visitable)
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     auto prefixed = [&f](const char* section) {

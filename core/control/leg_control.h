@@ -12,7 +12,7 @@
 
 namespace pronk::control {
 
-struct LegControlParams {
+struct LegControlParams : param::Visitable<LegControlParams> {
   // Position-mode PD of ETH's rigid-joint simulation (starleth.md).
   double kp_haa = 70.0, kd_haa = 3.1;
   double kp_hfe = 70.0, kd_hfe = 3.2;
@@ -24,19 +24,10 @@ struct LegControlParams {
   double knee_unilateral = 1.0;
   bool operator==(const LegControlParams&) const = default;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
   Eigen::Vector3d kp() const { return {kp_haa, kp_hfe, kp_kfe}; }
   Eigen::Vector3d kd() const { return {kd_haa, kd_hfe, kd_kfe}; }
 
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range kp{0.0, param::kInf, false, false, 10.0, 300.0};

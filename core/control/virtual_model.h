@@ -20,7 +20,7 @@ struct AxisGains {
 };
 
 // Defaults: starleth.md's walking-trot gains.
-struct VirtualModelGains {
+struct VirtualModelGains : param::Visitable<VirtualModelGains> {
   AxisGains heading{0.0, 150.0, 60.0};
   AxisGains lateral{640.0, 100.0, 0.0};
   AxisGains vertical{600.0, 120.0, 0.0};
@@ -30,16 +30,7 @@ struct VirtualModelGains {
   bool operator==(const VirtualModelGains&) const = default;
 
   // Every gain as "kp_heading", "kd_pitch", "kff_yaw", ... (see param/scalar.h).
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // (visited through param::Visitable)
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     struct Axis {

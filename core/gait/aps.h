@@ -11,7 +11,7 @@
 
 namespace pronk::gait {
 
-struct ApsParams {
+struct ApsParams : param::Visitable<ApsParams> {
   double cycle_fore_s = 0.8;   // D_f: time between two touch-downs of LF
   double cycle_hind_s = 0.8;   // D_h: the hind pair's own cycle (== D_f in steady state)
   double duty_fore = 0.5;      // DF_f: stance fraction of D_f, both fore legs
@@ -23,23 +23,14 @@ struct ApsParams {
 
   bool operator==(const ApsParams&) const = default;
 
-  // Every scalar with its preset key and valid range (see param/scalar.h).
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
   // Range errors with paths under `prefix` ("gait."); empty when valid.
   std::vector<param::FieldError> validate(std::string_view prefix = "gait.") const;
 
   // Steady-state locomotion has one clock for both pairs (D_h == D_f).
   bool steady() const { return cycle_hind_s == cycle_fore_s; }
 
- private:
+  // Every scalar with its preset key and valid range (see param/scalar.h).
+  // (visited through param::Visitable)
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range cycle = param::positive(0.2, 3.0);

@@ -13,7 +13,7 @@ namespace pronk::motion {
 
 inline constexpr int kMaxKnots = 32;
 
-struct MotionParams {
+struct MotionParams : param::Visitable<MotionParams> {
   // Hip heights (HAA joints over the ground): an offset plus a periodic RBF curve over the
   // pair's clock phase (fore: 0 = LF touch-down; hind: 0 = LH touch-down), N knots at
   // phases k / N. Default: flat at starleth.md's 0.42 m torso height.
@@ -51,22 +51,13 @@ struct MotionParams {
 
   bool operator==(const MotionParams&) const = default;
 
-  // Every scalar with its preset key ("swing_apex_m", "hip_height_fore_knots[2]") and
-  // valid range; see param/scalar.h. The knot vectors are visited at their current size.
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
   // Range errors, knot counts outside 1..kMaxKnots and cross-field conditions
   // (swing_lateral_start < swing_lateral_end), with paths under `prefix`.
   std::vector<param::FieldError> validate(std::string_view prefix = "motion.") const;
 
- private:
+  // Every scalar with its preset key ("swing_apex_m", "hip_height_fore_knots[2]") and
+  // valid range; see param/scalar.h. The knot vectors are visited at their current size.
+  // (visited through param::Visitable)
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     using param::Range;

@@ -18,7 +18,7 @@
 
 namespace pronk::optimize {
 
-struct CostWeights {
+struct CostWeights : param::Visitable<CostWeights> {
   double torque_squared = 1e-4;       // per second of gait
   double positive_work = 1e-3;        // per second
   double torque_rate = 1e-4;          // per second
@@ -40,16 +40,7 @@ struct CostWeights {
   double footfall = 0.0;
   bool operator==(const CostWeights&) const = default;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range w{0.0, param::kInf, false, false, 0.0, 1000.0};
@@ -72,21 +63,12 @@ struct CostWeights {
   }
 };
 
-struct CostTargets {
+struct CostTargets : param::Visitable<CostTargets> {
   double foot_apex_m = 0.09;          // desired swing clearance (starleth.md's apex)
   double body_apex_m = 0.5;           // pronk hop target: base height at the top [m]
   bool operator==(const CostTargets&) const = default;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     f(std::string_view("foot_apex_m"), s.foot_apex_m, param::with_typical(param::closed(0.0, 0.5), 0.02, 0.2));

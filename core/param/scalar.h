@@ -56,6 +56,22 @@ struct Range {
   }
 };
 
+// The visit() pair of a parameter struct: both forward to the struct's static
+// visit_impl(self, f), written once for the const and the non-const case. A struct opts
+// in by deriving from Visitable<itself> and defining that visit_impl.
+template <class Derived>
+struct Visitable {
+  template <class F>
+  void visit(F&& f) {
+    Derived::visit_impl(static_cast<Derived&>(*this), f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    Derived::visit_impl(static_cast<const Derived&>(*this), f);
+  }
+  bool operator==(const Visitable&) const = default;
+};
+
 // [lo, hi], (lo, hi), (lo, hi] ... with the typical interval defaulting to the valid one.
 inline Range closed(double lo, double hi) { return {lo, hi, false, false, lo, hi}; }
 inline Range open(double lo, double hi) { return {lo, hi, true, true, lo, hi}; }

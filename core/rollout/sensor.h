@@ -12,7 +12,7 @@
 
 namespace pronk::rollout {
 
-struct SensorNoise {
+struct SensorNoise : param::Visitable<SensorNoise> {
   double joint_angle_rad = 0.0;            // standard deviations
   double joint_speed_radps = 0.0;
   double base_position_m = 0.0;
@@ -26,16 +26,7 @@ struct SensorNoise {
   // 0.01 rad, 0.05 rad/s, 1 cm.
   static SensorNoise robot_like();
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range sd{0.0, 1.0, false, false, 0.0, 0.05};

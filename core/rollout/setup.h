@@ -19,7 +19,7 @@ namespace pronk::rollout {
 // The desired motion over time: a forward speed ramped from start to end over a number
 // of strides after the gait starts (the paper's flying trot: 0 to 0.25 m/s within 10
 // strides), constant lateral speed and yaw rate.
-struct CommandProfile {
+struct CommandProfile : param::Visitable<CommandProfile> {
   double forward_start_mps = 0.0;
   double forward_end_mps = 0.0;
   double ramp_strides = 10.0;
@@ -30,16 +30,7 @@ struct CommandProfile {
   // The command `gait_time_s` after the gait started, with fore cycles of `cycle_s`.
   motion::Command at(double gait_time_s, double cycle_s) const;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range speed = param::with_typical(param::closed(-3.0, 3.0), -1.0, 1.0);
@@ -51,7 +42,7 @@ struct CommandProfile {
   }
 };
 
-struct SimulationSettings {
+struct SimulationSettings : param::Visitable<SimulationSettings> {
   double time_step_s = 0.001;      // physics step
   double settle_s = 0.5;           // standing still before the gait starts
   double ground_friction = 0.8;
@@ -59,16 +50,7 @@ struct SimulationSettings {
   double seed = 1;                 // sensor noise seed (a whole number)
   bool operator==(const SimulationSettings&) const = default;
 
-  template <class F>
-  void visit(F&& f) {
-    visit_impl(*this, f);
-  }
-  template <class F>
-  void visit(F&& f) const {
-    visit_impl(*this, f);
-  }
-
- private:
+  // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     f(std::string_view("time_step_s"), s.time_step_s, param::with_typical(param::closed(1e-4, 0.005), 2.5e-4, 0.002));
