@@ -189,7 +189,7 @@ bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, 
   }
 
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + diagram_height), IM_COL32(22, 25, 31, 255), 4.0f);
+  draw->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + diagram_height), IM_COL32(22, 25, 31, 255));
   // Title: the live class and flight fraction.
   const gait::GaitFigures figures = gait::gait_figures(aps);
   char title[160];

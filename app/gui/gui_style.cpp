@@ -37,10 +37,17 @@ void setup_style(float font_px) {
   ImGui::StyleColorsDark();
   ImGuiStyle& s = ImGui::GetStyle();
   const float k = font_px / 15.0f;
+  // Square corners and no anti-aliased fills: a rectangle is then two triangles instead of
+  // a fan with a fringe, which takes llvmpipe 3 to 5 ms of CPU less per 720p frame.
+  // Lines stay anti-aliased (the plots).
   s.WindowRounding = 0.0f;
-  s.FrameRounding = 3.0f;
-  s.GrabRounding = 3.0f;
-  s.TabRounding = 3.0f;
+  s.FrameRounding = 0.0f;
+  s.GrabRounding = 0.0f;
+  s.TabRounding = 0.0f;
+  s.ChildRounding = 0.0f;
+  s.PopupRounding = 0.0f;
+  s.ScrollbarRounding = 0.0f;
+  s.AntiAliasedFill = false;
   s.WindowBorderSize = 1.0f;
   s.WindowPadding = ImVec2(7 * k, 6 * k);
   s.FramePadding = ImVec2(5 * k, 2.5f * k);

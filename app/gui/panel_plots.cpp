@@ -76,7 +76,7 @@ void GuiApp::draw_plots_panel() {
   const float w = ImGui::GetContentRegionAvail().x;
   ImGui::Dummy(ImVec2(w, contact_h));
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRectFilled(p0, ImVec2(p0.x + w, p0.y + contact_h), IM_COL32(24, 27, 33, 255), 3.0f);
+  draw->AddRectFilled(p0, ImVec2(p0.x + w, p0.y + contact_h), IM_COL32(24, 27, 33, 255));
   draw->AddText(ImVec2(p0.x + 0.4f * fs, p0.y + 0.1f * fs), IM_COL32(225, 228, 235, 255), "measured contacts");
   const float left = p0.x + 3.6f * fs, right = p0.x + w - 0.4f * fs, top = p0.y + 1.3f * fs, row = 0.9f * fs;
   auto X = [&](float x) { return left + (x - o.x_min) / std::max(o.x_max - o.x_min, 1e-6f) * (right - left); };

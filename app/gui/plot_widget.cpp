@@ -44,7 +44,7 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const float fs = ImGui::GetFontSize();
   const ImVec2 p1(p0.x + size.x, p0.y + size.y);
-  draw->AddRectFilled(p0, p1, IM_COL32(24, 27, 33, 255), 3.0f);
+  draw->AddRectFilled(p0, p1, IM_COL32(24, 27, 33, 255));
 
   // The y range: data and limit lines, padded by 5 %.
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
