@@ -13,6 +13,19 @@ namespace {
 
 using gait::ApsParams;
 
+// D_f, D_h, DF_f, DF_h, FL, PL, HL in the paper's order.
+ApsParams aps(double df, double dh, double duty_f, double duty_h, double fl, double pl, double hl) {
+  ApsParams a;
+  a.cycle_fore_s = df;
+  a.cycle_hind_s = dh;
+  a.duty_fore = duty_f;
+  a.duty_hind = duty_h;
+  a.lag_fore = fl;
+  a.lag_pair = pl;
+  a.lag_hind = hl;
+  return a;
+}
+
 double circular(double a, double b) {
   const double d = gait::wrap01(a - b);
   return std::min(d, 1.0 - d);
@@ -31,7 +44,7 @@ void expect_same_time(double t1, double t2, double period, const char* what) {
 }
 
 TEST(GaitDrag, MovingLhChangesPairLagAndHindLagSoThatRhStays) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   const ApsParams b = drag_gait(a, {gait::LH, DragPart::Body}, 0.25, true);
   EXPECT_DOUBLE_EQ(b.lag_pair, 0.75);
   EXPECT_DOUBLE_EQ(b.lag_hind, 0.25);
@@ -44,7 +57,7 @@ TEST(GaitDrag, MovingLhChangesPairLagAndHindLagSoThatRhStays) {
 
 TEST(GaitDrag, MovingLhWithDifferentCyclesKeepsRhInHindCycles) {
   // D_h != D_f: a shift of du hind cycles is du * D_h / D_f of pair lag.
-  const ApsParams a{0.8, 1.0, 0.5, 0.5, 0.5, 0.4, 0.5};
+  const ApsParams a = aps(0.8, 1.0, 0.5, 0.5, 0.5, 0.4, 0.5);
   const ApsParams b = drag_gait(a, {gait::LH, DragPart::Body}, 0.1, false);
   EXPECT_NEAR(b.lag_pair, 0.4 + 0.1 * 1.0 / 0.8, 1e-9);
   EXPECT_NEAR(b.lag_hind, 0.4, 1e-9);
@@ -54,7 +67,7 @@ TEST(GaitDrag, MovingLhWithDifferentCyclesKeepsRhInHindCycles) {
 }
 
 TEST(GaitDrag, MovingTheReferenceLfShiftsTheOtherLagsBack) {
-  const ApsParams a{0.5, 0.5, 0.4, 0.4, 0.0, 0.5, 0.0};  // bound
+  const ApsParams a = aps(0.5, 0.5, 0.4, 0.4, 0.0, 0.5, 0.0);  // bound
   const ApsParams b = drag_gait(a, {gait::LF, DragPart::Body}, 0.1, true);
   EXPECT_NEAR(b.lag_fore, 0.9, 1e-9);  // wraps: RF now 90 % after the new LF
   EXPECT_NEAR(b.lag_pair, 0.4, 1e-9);
@@ -64,7 +77,7 @@ TEST(GaitDrag, MovingTheReferenceLfShiftsTheOtherLagsBack) {
 }
 
 TEST(GaitDrag, RfAndRhMoveTheirOwnLagOnly) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   const ApsParams rf = drag_gait(a, {gait::RF, DragPart::Body}, -0.2, true);
   EXPECT_DOUBLE_EQ(rf.lag_fore, 0.3);
   EXPECT_DOUBLE_EQ(rf.lag_pair, 0.5);
@@ -75,7 +88,7 @@ TEST(GaitDrag, RfAndRhMoveTheirOwnLagOnly) {
 }
 
 TEST(GaitDrag, WrapsAroundTheCycleEnd) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   const ApsParams b = drag_gait(a, {gait::LH, DragPart::Body}, 0.8, true);
   EXPECT_NEAR(b.lag_pair, 0.3, 1e-12);
   EXPECT_NEAR(b.lag_hind, 0.7, 1e-12);
@@ -86,7 +99,7 @@ TEST(GaitDrag, WrapsAroundTheCycleEnd) {
 }
 
 TEST(GaitDrag, SnapsToOnePercentUnlessAskedNotTo) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   EXPECT_DOUBLE_EQ(drag_gait(a, {gait::RF, DragPart::Body}, 0.1337, true).lag_fore, 0.63);
   EXPECT_NEAR(drag_gait(a, {gait::RF, DragPart::Body}, 0.1337, false).lag_fore, 0.6337, 1e-9);
   // An off-grid lag lands on the grid when its bar is dragged.
@@ -97,7 +110,7 @@ TEST(GaitDrag, SnapsToOnePercentUnlessAskedNotTo) {
 }
 
 TEST(GaitDrag, EndsChangeThePairsDutyFactorWithinLimits) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   const ApsParams b = drag_gait(a, {gait::RF, DragPart::End}, 0.12, true);
   EXPECT_DOUBLE_EQ(b.duty_fore, 0.62);
   EXPECT_DOUBLE_EQ(b.duty_hind, 0.5);
@@ -107,7 +120,7 @@ TEST(GaitDrag, EndsChangeThePairsDutyFactorWithinLimits) {
 }
 
 TEST(GaitDrag, TheStartEdgeMovesTheTouchDownAndKeepsTheLiftOff) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   double shift = 0;
   const ApsParams b = drag_gait(a, {gait::RF, DragPart::Start}, -0.1, true, true, &shift);
   EXPECT_NEAR(shift, -0.1, 1e-12);
@@ -121,7 +134,7 @@ TEST(GaitDrag, TheStartEdgeMovesTheTouchDownAndKeepsTheLiftOff) {
 }
 
 TEST(GaitDrag, CycleHandlesScaleTheCycles) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   const ApsParams b = drag_gait(a, {gait::LF, DragPart::CycleFore}, 0.25, true, true);
   EXPECT_DOUBLE_EQ(b.cycle_fore_s, 1.0);
   EXPECT_DOUBLE_EQ(b.cycle_hind_s, 1.0);
@@ -132,7 +145,7 @@ TEST(GaitDrag, CycleHandlesScaleTheCycles) {
 }
 
 TEST(GaitDrag, HitTestingFindsBodiesEndsAndGaps) {
-  const ApsParams a{0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5};
+  const ApsParams a = aps(0.8, 0.8, 0.5, 0.5, 0.5, 0.5, 0.5);
   EXPECT_EQ(hit_bar(a, gait::RF, 0.75, 0.02), DragPart::Body);
   EXPECT_EQ(hit_bar(a, gait::RF, 0.505, 0.02), DragPart::Start);
   EXPECT_EQ(hit_bar(a, gait::RF, 0.99, 0.02), DragPart::End);
