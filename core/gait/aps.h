@@ -11,7 +11,7 @@
 
 namespace pronk::gait {
 
-struct ApsParams : param::Visitable<ApsParams> {
+struct ApsParams {
   double cycle_fore_s = 0.8;   // D_f: time between two touch-downs of LF
   double cycle_hind_s = 0.8;   // D_h: the hind pair's own cycle (== D_f in steady state)
   double duty_fore = 0.5;      // DF_f: stance fraction of D_f, both fore legs
@@ -29,8 +29,19 @@ struct ApsParams : param::Visitable<ApsParams> {
   // Steady-state locomotion has one clock for both pairs (D_h == D_f).
   bool steady() const { return cycle_hind_s == cycle_fore_s; }
 
-  // Every scalar with its preset key and valid range (see param/scalar.h).
-  // (visited through param::Visitable)
+  // Every scalar with its preset key and valid range (see param/scalar.h). ApsParams
+  // stays a plain aggregate of its seven numbers (brace-initialised everywhere), so it
+  // spells out the visit() pair rather than deriving from param::Visitable.
+  template <class F>
+  void visit(F&& f) {
+    visit_impl(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_impl(*this, f);
+  }
+
+ private:
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
     const param::Range cycle = param::positive(0.2, 3.0);

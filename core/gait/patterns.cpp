@@ -7,7 +7,7 @@ namespace pronk::gait {
 namespace {
 
 constexpr ApsParams steady(double cycle_s, double duty, double lag_fore, double lag_pair, double lag_hind) {
-  return {{}, cycle_s, cycle_s, duty, duty, lag_fore, lag_pair, lag_hind};
+  return {cycle_s, cycle_s, duty, duty, lag_fore, lag_pair, lag_hind};
 }
 
 // Where starleth.md gives no cycle or duty factor (the paper lets the optimizer find them),
