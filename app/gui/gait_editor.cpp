@@ -74,6 +74,12 @@ std::string pattern_label(std::string_view name) {
 
 }  // namespace
 
+std::optional<ImVec2> GaitEditor::pattern_button(std::string_view name) const {
+  for (const auto& [n, centre] : pattern_buttons_)
+    if (n == name) return centre;
+  return std::nullopt;
+}
+
 std::optional<DragTarget> GaitEditor::drag_target() const {
   if (!drag_) return std::nullopt;
   return drag_->target;
@@ -327,6 +333,7 @@ bool GaitEditor::draw_fields(gait::ApsParams& aps) {
   ImGui::Spacing();
   float used = 0;
   const float width = ImGui::GetContentRegionAvail().x;
+  pattern_buttons_.clear();
   for (const gait::Pattern& p : gait::builtin_patterns()) {
     const std::string name = pattern_label(p.name);
     const float w = ImGui::CalcTextSize(name.c_str()).x + 2 * style.FramePadding.x;
@@ -340,6 +347,8 @@ bool GaitEditor::draw_fields(gait::ApsParams& aps) {
       aps = p.aps;
       changed = true;
     }
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    pattern_buttons_.emplace_back(std::string(p.name), ImVec2(0.5f * (a.x + b.x), 0.5f * (a.y + b.y)));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", std::string(p.name).c_str(), std::string(p.description).c_str());
     used += w;
   }

@@ -6,7 +6,13 @@
 // the right (D_f, D_h), with the arithmetic of gait_drag.h. Snapping to 1 % is on unless
 // Shift is held. Beside the diagram: numeric fields, the live gait class and flight
 // fraction, and the built-in patterns.
+#include <imgui.h>
+
 #include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "gait/aps.h"
 #include "gait/schedule.h"
@@ -33,6 +39,8 @@ class GaitEditor {
   float cycle_handle_x() const { return handle_x0_ + 0.5f * (handle_x1_ - handle_x0_); }
   float cycle_handle_y(bool fore) const;
   const render::GaitDiagramLayout& layout() const { return layout_; }
+  // The centre of a built-in pattern's button ("pronk"), if it was drawn.
+  std::optional<ImVec2> pattern_button(std::string_view name) const;
 
   // The view's shift (fore cycles): dragging LF moves the axis' origin with it so that only
   // LF's bar moves on the screen; "LF at 0" puts it back.
@@ -53,6 +61,7 @@ class GaitEditor {
   std::optional<DragTarget> hit(const gait::ApsParams& aps, float x, float y) const;
 
   render::GaitDiagramLayout layout_;
+  std::vector<std::pair<std::string, ImVec2>> pattern_buttons_;
   float handle_x0_ = 0, handle_x1_ = 0;
   std::optional<Drag> drag_;
   double origin_ = 0.0;

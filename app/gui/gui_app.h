@@ -142,7 +142,6 @@ class GuiApp {
   render::FootTrails trails_;
   render::SceneOptions scene_options_;
   bool pushing_ = false;
-  bool orbiting_ = false;
   ImVec2 viewport_image_pos_{0, 0};
   ImVec2 viewport_image_size_{1, 1};
   double last_wall_dt_ = 0.0;

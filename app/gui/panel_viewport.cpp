@@ -44,7 +44,6 @@ void GuiApp::draw_viewport_window() {
   auto mouse_ray = [&]() { return camera_.ray(io.MousePos.x - pos.x, io.MousePos.y - pos.y, size.x, size.y); };
   if (ImGui::IsItemActivated()) {
     pushing_ = ImGui::IsMouseClicked(ImGuiMouseButton_Left) && ray_sphere(mouse_ray(), base, kGrabRadius_m).has_value();
-    orbiting_ = !pushing_;
   }
   if (ImGui::IsItemActive()) {
     if (pushing_) {
@@ -56,7 +55,7 @@ void GuiApp::draw_viewport_window() {
     }
   }
   if (ImGui::IsItemDeactivated()) {
-    pushing_ = orbiting_ = false;
+    pushing_ = false;
     live_->set_push(Eigen::Vector3d::Zero());
   }
   if (ImGui::IsItemHovered()) {

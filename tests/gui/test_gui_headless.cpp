@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "gait/legs.h"
+#include "gait/patterns.h"
 #include "gui/gait_drag.h"
 #include "gui/keys.h"
 #include "headless_gui.h"
@@ -134,6 +135,24 @@ TEST_F(GuiHeadless, TheGaitPhaseDoesNotJumpWhileABarIsDragged) {
     const double expected = (times[i] - times[i - 1]) / cycle;
     EXPECT_NEAR(gait::wrap01(phases[i] - phases[i - 1]), expected, 1e-6) << "frame " << i;
   }
+}
+
+TEST_F(GuiHeadless, CycleHandlesAndPatternButtons) {
+  const auto& ed = app().gait_editor();
+  // The fore handle dragged right by a quarter of the axis: D_f grows by a quarter, and
+  // D_h with it (D_h = D_f is ticked).
+  const ImVec2 handle(ed.cycle_handle_x(), ed.cycle_handle_y(/*fore=*/true));
+  gui_->drag(handle, ImVec2(handle.x + 0.25f * ed.axis_width(), handle.y));
+  EXPECT_NEAR(app().setup().gait.cycle_fore_s, 1.0, 0.011);
+  EXPECT_EQ(app().setup().gait.cycle_hind_s, app().setup().gait.cycle_fore_s);
+  EXPECT_TRUE(app().live().setup().gait == app().setup().gait);
+  // One click on a built-in pattern.
+  const auto pronk = ed.pattern_button("pronk");
+  ASSERT_TRUE(pronk);
+  gui_->click(*pronk);
+  EXPECT_TRUE(app().setup().gait == gait::find_pattern("pronk")->aps);
+  EXPECT_EQ(app().history().undo_size(), 2u);
+  EXPECT_EQ(app().live().resets(), 0);
 }
 
 TEST_F(GuiHeadless, ShortcutsPlayPauseResetAndSave) {
