@@ -77,13 +77,16 @@ void GuiApp::draw_dialogs() {
       if (save()) close_confirmed_ = true;
       ImGui::CloseCurrentPopup();
     }
+    note("close.save");
     ImGui::SameLine();
     if (ImGui::Button("Discard and close")) {
       close_confirmed_ = true;
       ImGui::CloseCurrentPopup();
     }
+    note("close.discard");
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    note("close.cancel");
     ImGui::EndPopup();
   }
 

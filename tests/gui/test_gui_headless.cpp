@@ -193,6 +193,34 @@ TEST_F(GuiHeadless, ShortcutsPlayPauseResetAndSave) {
   EXPECT_EQ(files, 1);
 }
 
+TEST_F(GuiHeadless, ClosingWithoutChangesClosesAtOnce) {
+  EXPECT_TRUE(app().request_close());
+  EXPECT_TRUE(app().should_close());
+}
+
+TEST_F(GuiHeadless, ClosingWithUnsavedChangesAsksFirst) {
+  const ImVec2 from = bar_middle(app(), gait::RF);
+  gui_->drag(from, ImVec2(from.x + 0.1f * app().gait_editor().axis_width(), from.y));
+  ASSERT_TRUE(app().dirty());
+  EXPECT_FALSE(app().request_close());
+  gui_->frames(2);
+  EXPECT_FALSE(app().should_close());
+  // Cancel keeps the window; the question comes again next time, and Discard closes.
+  const auto cancel = app().item_centre("close.cancel");
+  ASSERT_TRUE(cancel) << "no question was asked";
+  gui_->click(*cancel);
+  gui_->frame();  // the popup closes in the frame its button is released
+  EXPECT_FALSE(app().should_close());
+  EXPECT_FALSE(app().item_centre("close.cancel"));
+  EXPECT_FALSE(app().request_close());
+  gui_->frames(2);
+  const auto discard = app().item_centre("close.discard");
+  ASSERT_TRUE(discard);
+  gui_->click(*discard);
+  EXPECT_TRUE(app().should_close());
+  EXPECT_TRUE(app().dirty());  // nothing was saved
+}
+
 TEST_F(GuiHeadless, DraggingTheRobotPushesIt) {
   const auto base = app().live().sim().state().base_pose.translation();
   const auto at = app().viewport_point(base);
