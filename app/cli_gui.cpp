@@ -61,6 +61,10 @@ int run(const GuiArgs& a) {
     std::fprintf(stderr, "pronk gui: --screenshot needs --frames N (the screenshot is of the last frame)\n");
     return 1;
   }
+  if (a.budget < 0) {
+    std::fprintf(stderr, "pronk gui: --budget %d: expected a number of roll-outs >= 1 (0: the preset's)\n", a.budget);
+    return 1;
+  }
   if (a.threads < 1 || a.threads > 256) {
     std::fprintf(stderr, "pronk gui: --threads %d: expected 1 to 256\n", a.threads);
     return 1;

@@ -59,6 +59,9 @@ TEST(GuiSmoke, BadOptionsAreOneClearSentence) {
   r = run_pronk("gui --preset no_such_preset --frames 1");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no_such_preset"), std::string::npos) << r.err;
+  r = run_pronk("gui --budget -3 --frames 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--budget -3"), std::string::npos) << r.err;
   r = run_pronk("gui --screenshot x.png");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
