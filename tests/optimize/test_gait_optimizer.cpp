@@ -21,9 +21,10 @@ rollout::Setup trot() {
   rollout::Setup s;
   s.command.forward_end_mps = 0.25;
   s.command.ramp_strides = 2;
-  // A deliberately poor start: soft pitch and height control.
-  s.control.vmc.pitch = {40, 2, 0};
-  s.control.vmc.vertical = {150, 30, 0};
+  // A deliberately poor start: hardly any pitch and height control, so the body sags and
+  // rocks; the search has an obvious improvement to find.
+  s.control.vmc.pitch = {10, 0.5, 0};
+  s.control.vmc.vertical = {60, 5, 0};
   return s;
 }
 
