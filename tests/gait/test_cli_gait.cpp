@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -18,8 +19,10 @@ struct Result {
   std::string out, err;
 };
 
+// One folder per test process: CTest runs these tests in parallel (-j), and a shared
+// stdout.txt would mix their outputs.
 std::filesystem::path temp_dir() {
-  auto dir = std::filesystem::path(PRONK_BINARY_DIR) / "test_cli_gait_tmp";
+  auto dir = std::filesystem::path(PRONK_BINARY_DIR) / ("test_cli_gait_tmp_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }

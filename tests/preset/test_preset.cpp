@@ -1,6 +1,7 @@
 // Preset files: lossless round trip, atomic save, and one clear field-level message for
 // each kind of bad file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -36,7 +37,8 @@ std::string with_gait(const std::string& rest = "") {
 }
 
 std::filesystem::path temp_dir() {
-  auto dir = std::filesystem::path(PRONK_BINARY_DIR) / "test_preset_tmp";
+  // One folder per test process (CTest runs tests in parallel).
+  auto dir = std::filesystem::path(PRONK_BINARY_DIR) / ("test_preset_tmp_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
