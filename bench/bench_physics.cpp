@@ -2,6 +2,7 @@
 // by a PD, four feet in contact (the figure issue 2 asks for, in docs/results.md).
 #include <benchmark/benchmark.h>
 
+#include "rollout/simulation.h"
 #include "sim/world.h"
 
 namespace {
@@ -11,11 +12,9 @@ using namespace pronk;
 void BM_PhysicsStepStanding(benchmark::State& st) {
   static const model::RobotModel robot = model::RobotModel::load_default();
   sim::World world(robot);
-  model::JointVector q;
-  for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    const auto& L = robot.leg(leg);
-    q.segment<3>(3 * leg) = robot.inverse_kinematics(leg, L.hip + model::Vec3(0, 0, -(0.44 - L.foot_radius_m)));
-  }
+  motion::MotionParams stance;
+  stance.hip_height_fore_m = stance.hip_height_hind_m = 0.44;
+  const model::JointVector q = rollout::Simulation::standing_pose(robot, stance);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation().z() = 0.45;
   world.reset(pose, q);

@@ -56,7 +56,7 @@ void MetricsRecorder::record(const Simulation& sim) {
   if (first_) {
     start_ = p;
     heading0_ = heading_of(R);
-    for (int leg = 0; leg < 4; ++leg) in_contact_[leg] = s.feet[leg].contact && s.feet[leg].force.z() >= contact_force;
+    for (int leg = 0; leg < 4; ++leg) in_contact_[leg] = foot_in_contact(s.feet[leg], contact_force);
     last_tau_ = s.tau;
     first_ = false;
   }
@@ -118,7 +118,7 @@ void MetricsRecorder::record(const Simulation& sim) {
   const bool evaluated = t >= warmup_s_;
   bool any_contact = false;
   for (int leg = 0; leg < 4; ++leg) {
-    const bool c = s.feet[leg].contact && s.feet[leg].force.z() >= contact_force;
+    const bool c = foot_in_contact(s.feet[leg], contact_force);
     LegFootfalls& f = m_.legs[leg];
     if (c && !in_contact_[leg]) {
       if (!f.liftoffs_s.empty() && t - last_liftoff_s_[leg] < kMinFlightOfFoot) {

@@ -37,7 +37,7 @@ control::Measurement Sensor::measure(const sim::RobotState& s) {
     if (noise_.joint_speed_radps > 0) m.dq[j] += noise_.joint_speed_radps * rng_.normal();
   }
   for (int leg = 0; leg < 4; ++leg)
-    m.foot_contact[leg] = s.feet[leg].contact && s.feet[leg].force.z() >= noise_.contact_force_n;
+    m.foot_contact[leg] = foot_in_contact(s.feet[leg], noise_.contact_force_n);
   return m;
 }
 

@@ -41,6 +41,13 @@ struct SensorNoise : param::Visitable<SensorNoise> {
   }
 };
 
+// Whether a foot counts as on the ground: touching, and pushed up with at least
+// `threshold_n` (the robot's contact sensing; SensorNoise::contact_force_n). The
+// controller's measurement and the roll-out's footfall statistics use the same rule.
+inline bool foot_in_contact(const sim::FootState& foot, double threshold_n) {
+  return foot.contact && foot.force.z() >= threshold_n;
+}
+
 class Sensor {
  public:
   Sensor(const SensorNoise& noise, std::uint64_t seed) : noise_(noise), rng_(seed) {}
