@@ -6,6 +6,7 @@ set(IMGUI_BACKEND_DIR /usr/share/doc/libimgui-dev/examples/backends)
 add_library(pronk_gui STATIC
   gait_drag.cpp
   optimizer_runner.cpp
+  stress_runner.cpp
   signal_history.cpp
   live_sim.cpp
   camera_control.cpp
@@ -24,6 +25,7 @@ add_library(pronk_gui STATIC
   panel_gait.cpp
   panel_sim.cpp
   panel_optimizer.cpp
+  panel_stress.cpp
   panel_plots.cpp
   glfw_input.cpp
   gui_window.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "gui/keys.h"
 #include "gui/scene_view.h"
@@ -17,7 +18,10 @@ GuiApp::GuiApp(const model::RobotModel& model, preset::Preset preset, fs::path p
       path_(std::move(path)),
       presets_dir_(std::move(presets_dir)),
       scene_view_(std::make_unique<SceneView>()),
-      runner_(std::make_unique<OptimizerRunner>(model)) {
+      runner_(std::make_unique<OptimizerRunner>(model)),
+      stress_runner_(std::make_unique<StressRunner>(model)) {
+  // Leave the GUI thread a core: the live simulation steps on it.
+  stress_options_.threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
   load_preset(std::move(preset), path_);
 }
 
@@ -66,6 +70,14 @@ std::optional<ImVec2> GuiApp::item_centre(const std::string& id) const {
   return ImVec2(0.5f * (it->second.first.x + it->second.second.x), 0.5f * (it->second.first.y + it->second.second.y));
 }
 
+void GuiApp::note_text(const std::string& id, std::string text) { item_texts_[id] = std::move(text); }
+
+std::optional<std::string> GuiApp::item_text(const std::string& id) const {
+  const auto it = item_texts_.find(id);
+  if (it == item_texts_.end()) return std::nullopt;
+  return it->second;
+}
+
 std::optional<ImVec2> GuiApp::viewport_point(const Eigen::Vector3d& p) const {
   const render::Camera& c = camera_.camera();
   const double aspect = viewport_image_size_.x / std::max(viewport_image_size_.y, 1.0f);
@@ -87,11 +99,13 @@ void GuiApp::frame(double wall_dt_s) {
     frame_acc_n_ = 0;
   }
   if (runner_->version() != opt_snapshot_.version) opt_snapshot_ = runner_->snapshot();
+  if (stress_runner_->version() != stress_snapshot_.version) stress_snapshot_ = stress_runner_->snapshot();
 
   handle_shortcuts();
 
   const ImGuiIO& io = ImGui::GetIO();
   item_rects_.clear();  // they are of this frame's items only
+  item_texts_.clear();
   draw_menu_bar();
   const float menu = ImGui::GetFrameHeight();
   layout_ = compute_layout(io.DisplaySize, menu, ImGui::GetFontSize());
@@ -236,6 +250,16 @@ void GuiApp::start_optimizer() {
     opt_error_ = e.what();
   }
   opt_snapshot_ = runner_->snapshot();
+}
+
+void GuiApp::start_stress() {
+  stress_error_.clear();
+  try {
+    stress_runner_->start(setup_, stress_options_);
+  } catch (const std::exception& e) {
+    stress_error_ = e.what();
+  }
+  stress_snapshot_ = stress_runner_->snapshot();
 }
 
 void GuiApp::preview_best(bool on) { previewing_ = on && opt_snapshot_.best.has_value(); }

@@ -7,7 +7,7 @@
 // then, once the frame's GL commands are flushed and before the buffer swap waits for
 // them, app.advance(dt): the physics steps run while llvmpipe's threads rasterize.
 // It owns the edited parameters (the preset's Setup), their undo history, the live
-// simulation, the optimizer thread and the panels' state.
+// simulation, the optimizer and stress-suite threads and the panels' state.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,6 +21,7 @@
 #include "gui/layout.h"
 #include "gui/live_sim.h"
 #include "gui/optimizer_runner.h"
+#include "gui/stress_runner.h"
 #include "model/robot_model.h"
 #include "preset/preset.h"
 #include "render/scene_from_state.h"
@@ -76,6 +77,9 @@ class GuiApp {
   int optimizer_threads() const { return opt_threads_; }
   void set_optimizer_threads(int n) { opt_threads_ = n < 1 ? 1 : n; }
   bool previewing_best() const { return previewing_; }
+  const StressSnapshot& stress_snapshot() const { return stress_snapshot_; }
+  // Seconds, seeds and threads of the next Stress run (the Stress tab's fields).
+  rollout::StressOptions& stress_options() { return stress_options_; }
   long frames() const { return frames_; }
   // Mean frame time over the last second of frames [ms].
   double frame_time_ms() const { return frame_ms_; }
@@ -90,6 +94,9 @@ class GuiApp {
   // "param.gait.lag_fore" for a parameter's slider, ...: see the note() calls), for the
   // headless tests' mouse; nullopt if not drawn.
   std::optional<ImVec2> item_centre(const std::string& id) const;
+  // The text a named item showed in the last frame ("stress.score", "stress.row.nominal"
+  // for a table row's cells joined by " | "), or nullopt: what a user reads there.
+  std::optional<std::string> item_text(const std::string& id) const;
   // Where a world point appears on the screen in the viewport (last frame's camera).
   std::optional<ImVec2> viewport_point(const Eigen::Vector3d& world) const;
 
@@ -100,6 +107,7 @@ class GuiApp {
   bool save_as(const std::filesystem::path& path);
   bool open(const std::filesystem::path& path);
   void start_optimizer();
+  void start_stress();  // the Stress button: the suite on the edited parameters
   void preview_best(bool on);
   bool apply_best();
 
@@ -109,6 +117,7 @@ class GuiApp {
   void record_finished_edits();
   void edit(std::string label);  // the panels call this when they change setup_
   void note(const char* id);     // remembers the last item's rectangle under `id`
+  void note_text(const std::string& id, std::string text);  // and what it showed
 
   void draw_menu_bar();
   void draw_params_window();
@@ -120,6 +129,7 @@ class GuiApp {
   void draw_tabs_window();
   void draw_optimizer_panel();
   void draw_plots_panel();
+  void draw_stress_panel();
   void draw_dialogs();
   void refresh_preset_list();
   void load_preset(preset::Preset p, const std::filesystem::path& path);
@@ -159,6 +169,11 @@ class GuiApp {
   char free_filter_[64] = "";
   char param_filter_[64] = "";
 
+  std::unique_ptr<StressRunner> stress_runner_;
+  StressSnapshot stress_snapshot_;
+  rollout::StressOptions stress_options_;
+  std::string stress_error_;  // why the Stress button could not start a run
+
   std::vector<std::filesystem::path> preset_files_;
   double preset_list_age_s_ = 1e9;
   char save_as_name_[128] = "";
@@ -170,6 +185,7 @@ class GuiApp {
 
   Layout layout_;
   std::unordered_map<std::string, std::pair<ImVec2, ImVec2>> item_rects_;
+  std::unordered_map<std::string, std::string> item_texts_;
   int plot_joint_ = 1;  // LF_HFE
   long frames_ = 0;
   double frame_ms_ = 0.0, frame_acc_s_ = 0.0;

@@ -5,18 +5,6 @@
 
 namespace pronk::gui {
 
-const char* run_state_name(RunState s) {
-  switch (s) {
-    case RunState::Idle: return "idle";
-    case RunState::Running: return "running";
-    case RunState::Paused: return "paused";
-    case RunState::Finished: return "finished";
-    case RunState::Stopped: return "stopped";
-    case RunState::Failed: return "failed";
-  }
-  return "?";
-}
-
 OptimizerRunner::~OptimizerRunner() { join(); }
 
 void OptimizerRunner::start(const rollout::Setup& start, const optimize::OptimizationSettings& settings,

@@ -14,15 +14,13 @@
 #include <thread>
 #include <vector>
 
+#include "gui/run_state.h"
 #include "model/robot_model.h"
 #include "optimize/gait_optimizer.h"
 #include "optimize/settings.h"
 #include "rollout/setup.h"
 
 namespace pronk::gui {
-
-enum class RunState { Idle, Running, Paused, Finished, Stopped, Failed };
-const char* run_state_name(RunState s);
 
 struct OptimizerSnapshot {
   RunState state = RunState::Idle;

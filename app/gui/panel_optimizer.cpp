@@ -1,6 +1,7 @@
 // The right column's tabs: the optimizer (free parameters, bounds, weights, budget,
 // threads; Start/Pause/Stop; progress; every roll-out's cost with the best so far, as the
-// paper's Fig. 4; preview and apply the best) and the plots (panel_plots.cpp).
+// paper's Fig. 4; preview and apply the best), the plots (panel_plots.cpp) and the
+// stress suite (panel_stress.cpp).
 #include <imgui.h>
 
 #include <algorithm>
@@ -41,6 +42,12 @@ void GuiApp::draw_tabs_window() {
       note("tab.optimizer");
       if (optimizer) {
         draw_optimizer_panel();
+        ImGui::EndTabItem();
+      }
+      const bool stress = ImGui::BeginTabItem("Stress");
+      note("tab.stress");
+      if (stress) {
+        draw_stress_panel();
         ImGui::EndTabItem();
       }
       ImGui::EndTabBar();

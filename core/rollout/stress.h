@@ -15,6 +15,10 @@
 // still trots in front of them, and the result says it did not reach them.
 // Scenarios run in parallel; results are stored by index, so they do not depend on the
 // number of threads.
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -48,13 +52,30 @@ struct StressReport {
   int survived() const;
 };
 
-StressReport run_stress(const model::RobotModel& model, const Setup& setup, const StressOptions& options);
+// What a caller running the suite in the background (the GUI's Stress button) may watch
+// and stop it by. Neither changes the results or their order.
+struct RunControl {
+  // After each roll-out: how many are done of how many. Called on the worker threads, one
+  // call at a time, with `done` counting up.
+  std::function<void(std::size_t done, std::size_t total)> progress;
+  // Read before each roll-out starts: once stop is requested no further roll-out starts
+  // (the running ones finish) and the run throws Cancelled, unless all were done already.
+  std::stop_token stop;
+};
+
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("the run was cancelled") {}
+};
+
+StressReport run_stress(const model::RobotModel& model, const Setup& setup, const StressOptions& options,
+                        const RunControl& control = {});
 
 // Every setup under every scenario, all in parallel on `threads` threads (<= 0: all):
 // result[i * scenarios.size() + k] is setup i under scenario k. A setup the controller
 // rejects counts as a fall at t = 0 (rejected_setup_metrics). The stress suite and the
 // optimizer's robust cost both run their roll-outs here.
 std::vector<ScenarioResult> run_scenarios(const model::RobotModel& model, const std::vector<Setup>& setups,
-                                          const std::vector<Scenario>& scenarios, double seconds, int threads);
+                                          const std::vector<Scenario>& scenarios, double seconds, int threads,
+                                          const RunControl& control = {});
 
 }  // namespace pronk::rollout

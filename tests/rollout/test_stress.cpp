@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <stop_token>
+#include <vector>
 
 #include "optimize/robust.h"
 #include "preset/preset.h"
@@ -117,4 +119,41 @@ TEST(RobustSampling, SameScenariosForTheSameSeedAndGeneration) {
     EXPECT_EQ(sc.terrain, rollout::TerrainKind::None);
   }
   EXPECT_DOUBLE_EQ(optimize::robust_cost({1.0, 2.0, 6.0}, 0.5), 3.0 + 0.5 * 3.0);
+}
+
+// The GUI's Stress button watches and stops the suite through RunControl.
+TEST(StressSuite, ProgressCountsEveryRollOutInOrderAndLeavesTheReportAlone) {
+  const rollout::StressOptions o{1.0, 1, 2};
+  const auto plain = rollout::run_stress(starleth(), walking_trot(), o);
+  std::vector<std::size_t> done;
+  std::size_t total = 0;
+  rollout::RunControl control;
+  control.progress = [&](std::size_t d, std::size_t t) {
+    done.push_back(d);
+    total = t;
+  };
+  const auto watched = rollout::run_stress(starleth(), walking_trot(), o, control);
+  ASSERT_EQ(watched.entries.size(), plain.entries.size());
+  EXPECT_EQ(total, plain.entries.size());
+  ASSERT_EQ(done.size(), plain.entries.size());
+  for (std::size_t i = 0; i < done.size(); ++i) EXPECT_EQ(done[i], i + 1);
+  for (std::size_t i = 0; i < plain.entries.size(); ++i) {
+    EXPECT_EQ(watched.entries[i].name, plain.entries[i].name);
+    EXPECT_EQ(watched.entries[i].survived, plain.entries[i].survived) << plain.entries[i].name;
+    EXPECT_EQ(watched.entries[i].mean_speed_mps, plain.entries[i].mean_speed_mps) << plain.entries[i].name;
+  }
+}
+
+TEST(StressSuite, AStopEndsTheRunBetweenRollOuts) {
+  std::stop_source source;
+  rollout::RunControl control;
+  control.stop = source.get_token();
+  int calls = 0;
+  control.progress = [&](std::size_t, std::size_t) {
+    ++calls;
+    source.request_stop();
+  };
+  // One thread: the stop after the first roll-out leaves none under way.
+  EXPECT_THROW(rollout::run_stress(starleth(), walking_trot(), {1.0, 1, 1}, control), rollout::Cancelled);
+  EXPECT_EQ(calls, 1);
 }
