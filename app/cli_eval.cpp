@@ -13,10 +13,12 @@
 
 #include "commands.h"
 #include "gait/classify.h"
+#include "io/atomic_file.h"
 #include "optimize/cost.h"
 #include "preset/preset.h"
 #include "rollout/metrics.h"
 #include "rollout/robot_limits.h"
+#include "rollout/trace.h"
 
 namespace pronk::app {
 namespace {
@@ -26,6 +28,7 @@ struct EvalOptions {
   double seconds = 20.0;
   bool json = false;
   bool noise = false;
+  std::string trace;
 };
 
 nlohmann::ordered_json metrics_json(const rollout::RolloutMetrics& m, const optimize::CostBreakdown& cost,
@@ -135,7 +138,26 @@ int run_eval(const EvalOptions& opt) {
   }
   if (opt.noise) p.simulation.sensor = rollout::SensorNoise::robot_like();
   const model::RobotModel robot = model::RobotModel::load_default();
-  const rollout::RolloutResult r = rollout::run_rollout(robot, p.setup(), {opt.seconds, true});
+  rollout::RolloutOptions ro{opt.seconds, true, {}};
+  rollout::TraceRecorder trace;
+  if (!opt.trace.empty()) {
+    try {
+      io::check_writable(opt.trace);
+    } catch (const io::IoError& e) {
+      std::fprintf(stderr, "pronk eval: --trace: %s\n", e.what());
+      return 1;
+    }
+    ro.on_step = [&trace](const rollout::Simulation& s) { trace.record(s); };
+  }
+  const rollout::RolloutResult r = rollout::run_rollout(robot, p.setup(), ro);
+  if (!opt.trace.empty()) {
+    try {
+      trace.write(opt.trace);
+    } catch (const io::IoError& e) {
+      std::fprintf(stderr, "pronk eval: --trace: %s\n", e.what());
+      return 1;
+    }
+  }
   // The preset's own objective: what pronk optimize minimised for it.
   const auto cost = optimize::rollout_cost(r.metrics, opt.seconds, p.optimization.weights, p.optimization.targets);
   const auto limits = rollout::exceeded_limits(robot, r.metrics);
@@ -159,6 +181,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait after the settle phase (default 20)");
   cmd->add_flag("--json", opt->json, "Machine-readable output (keys in design.md)");
   cmd->add_flag("--noise", opt->noise, "Add robot-like sensor noise (0.01 rad, 0.05 rad/s, 1 cm)");
+  cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_eval(*opt)); });
 }
 

@@ -8,10 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "preset/preset.h"
+#include "io/atomic_file.h"
 #include "rollout/stress.h"
+#include "rollout/trace.h"
 
 namespace pronk::app {
 namespace {
@@ -22,6 +25,8 @@ struct StressCliOptions {
   int threads = 0;
   int seeds = 5;
   double seconds = 10.0;
+  std::vector<std::string> only;
+  std::string trace;
 };
 
 nlohmann::ordered_json report_json(const std::string& preset, const rollout::StressReport& r) {
@@ -61,6 +66,22 @@ void print_table(const std::string& preset, const rollout::StressReport& r, doub
   std::printf("\nscore    %d / %zu = %.3f\n", r.survived(), r.entries.size(), r.score);
 }
 
+// One scenario's roll-out with a telemetry row per control tick, written to `path`.
+int write_trace_of_scenario(const model::RobotModel& robot, const preset::Preset& p, const rollout::Scenario& sc,
+                            double seconds, const std::string& path) {
+  try {
+    io::check_writable(path);
+    rollout::TraceRecorder trace;
+    rollout::run_scenario(robot, p.setup(), sc, seconds, [&trace](const rollout::Simulation& s) { trace.record(s); });
+    trace.write(path);
+    std::fprintf(stderr, "pronk stress: wrote %zu rows of %s to %s\n", trace.rows(), sc.name.c_str(), path.c_str());
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "pronk stress: --trace: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
 int run_stress_cli(const StressCliOptions& o) {
   preset::Preset p;
   try {
@@ -78,7 +99,23 @@ int run_stress_cli(const StressCliOptions& o) {
     return 1;
   }
   const model::RobotModel robot = model::RobotModel::load_default();
-  const rollout::StressReport r = rollout::run_stress(robot, p.setup(), {o.seconds, o.seeds, o.threads});
+  const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only};
+  std::vector<rollout::Scenario> scenarios;
+  try {
+    scenarios = rollout::stress_suite(p.setup(), options);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "pronk stress: --only: %s\n", e.what());
+    return 1;
+  }
+  if (!o.trace.empty()) {
+    if (scenarios.size() != 1) {
+      std::fprintf(stderr, "pronk stress: --trace needs exactly one scenario (--only NAME), got %zu\n",
+                   scenarios.size());
+      return 1;
+    }
+    if (int rc = write_trace_of_scenario(robot, p, scenarios[0], o.seconds, o.trace); rc != 0) return rc;
+  }
+  const rollout::StressReport r = rollout::run_stress(robot, p.setup(), options);
   if (o.json)
     std::cout << report_json(o.preset, r).dump(2) << "\n";
   else
@@ -97,6 +134,9 @@ void add_stress_command(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "Threads for the scenarios (default: all cores)");
   cmd->add_option("--seeds", opt->seeds, "Sensor-noise seeds, one scenario each (default 5)");
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per scenario (default 10)");
+  cmd->add_option("--only", opt->only, "Run only these scenarios (names as in the table; repeat or comma-separate)")
+      ->delimiter(',');
+  cmd->add_option("--trace", opt->trace, "With one --only scenario: write its telemetry CSV (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_stress_cli(*opt)); });
 }
 

@@ -1,5 +1,6 @@
 #include "motion/motion_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -9,8 +10,17 @@
 #include "motion/swing_trajectory.h"
 
 namespace pronk::motion {
-
 namespace {
+
+// The stumble reflex (MotionParams::stumble_lift_m) starts on a swing contact while the
+// plan has the foot this high above its lift-off, between these swing phases (earlier
+// the foot is still leaving the ground, later a contact is an early touch-down), and
+// lifts over this share of the swing.
+constexpr double kStumbleClearanceM = 0.02;
+constexpr double kStumblePhaseMin = 0.25;   // before: the foot is still leaving the ground
+constexpr double kStumblePhaseMax = 0.6;   // contact's early_touchdown_phase
+constexpr double kStumbleRise = 0.2;
+constexpr double kStumbleRetractM = 0.03;
 
 void throw_if_invalid(const MotionParams& p) {
   const auto errors = p.validate();
@@ -82,6 +92,14 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
     if (ls.state == gait::LegState::Swing && m.state == gait::LegState::Stance) {
       m.liftoff = s.foot_position[leg];
       m.swing_start_phase = ls.phase;
+      m.stumble_phase = -1.0;
+      m.planned_clearance_m = 0.0;
+    } else if (ls.state == gait::LegState::Swing && s.foot_contact[leg] && m.stumble_phase < 0.0 &&
+               m.planned_clearance_m > kStumbleClearanceM && ls.phase > kStumblePhaseMin && ls.phase < kStumblePhaseMax &&
+               params_.stumble_lift_m > 0.0) {
+      // A contact where the plan had the foot in the air: the foot ran into something.
+      m.stumble_phase = ls.phase;
+      m.stumble_foot = s.foot_position[leg];
     } else if (ls.state == gait::LegState::Stance && m.state == gait::LegState::Swing) {
       // Without contact yet (a late touch-down) hold the target the swing aimed at; the
       // measured foothold replaces it when the contact comes.
@@ -178,7 +196,31 @@ void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c
   sw.heading_rad = measured_heading;
   sw.phase = remaining > 0.0 ? (ls.phase - m.swing_start_phase) / remaining : 1.0;
   sw.phase_rate = remaining > 0.0 ? 1.0 / (ls.swing_duration_s * remaining) : 0.0;
-  const FootPoint foot = swing_foot(sw, params_, swing_height_);
+  FootPoint foot = swing_foot(sw, params_, swing_height_);
+  legs_[leg].planned_clearance_m = foot.position.z() - m.liftoff.z();
+  if (m.stumble_phase >= 0.0) {
+    // The reflex lift rises within kStumbleRise of the swing and goes as the swing ends,
+    // so the touch-down comes as planned, on whatever the foot met.
+    const double rise_end = std::min(1.0, m.stumble_phase + kStumbleRise);
+    const double fall_start = std::max(rise_end, 0.8);
+    const double up = blend(ls.phase, m.stumble_phase, rise_end), down = 1.0 - blend(ls.phase, fall_start, 1.0);
+    const double rate = 1.0 / ls.swing_duration_s;
+    const double dup = blend_derivative(ls.phase, m.stumble_phase, rise_end) * rate;
+    const double ddown = -blend_derivative(ls.phase, fall_start, 1.0) * rate;
+    foot.position.z() += params_.stumble_lift_m * up * down;
+    foot.velocity.z() += params_.stumble_lift_m * (dup * down + up * ddown);
+    // While it rises the foot steps back from what it met and holds there: pressed
+    // against a riser it could not slide up it. Then it swings on to its target.
+    const double hold_end = std::min(1.0, rise_end + kStumbleRise);
+    const double hold = 1.0 - blend(ls.phase, rise_end, hold_end);
+    const double dhold = -blend_derivative(ls.phase, rise_end, hold_end) * rate;
+    const Vec3 back = m.stumble_foot - kStumbleRetractM * (yaw_matrix(measured_heading) * Vec3::UnitX());
+    for (int k = 0; k < 2; ++k) {
+      const double planned = foot.position[k];
+      foot.position[k] = hold * back[k] + (1.0 - hold) * planned;
+      foot.velocity[k] = (1.0 - hold) * foot.velocity[k] + dhold * (back[k] - planned);
+    }
+  }
   lp.foot_position = foot.position;
   lp.foot_velocity = foot.velocity;
   lp.touchdown_target = placement.target;

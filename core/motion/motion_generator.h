@@ -51,6 +51,9 @@ class MotionGenerator {
     Vec3 liftoff = Vec3::Zero();
     Vec3 foothold = Vec3::Zero();
     double swing_start_phase = 0.0;   // swing phase at which this swing began here
+    double stumble_phase = -1.0;      // swing phase of this swing's stumble; < 0: none
+    double planned_clearance_m = 0.0; // the last plan's foot height above its lift-off
+    Vec3 stumble_foot = Vec3::Zero(); // where the foot met the obstacle
   };
 
   void start(const MeasuredState& state);

@@ -30,6 +30,13 @@ struct MotionParams : param::Visitable<MotionParams> {
   double swing_fore_aft_end = 0.6;
   double swing_lateral_start = 0.3;
   double swing_lateral_end = 0.8;
+  // Stumble reflex: a swing foot that meets something while its plan has it in the air
+  // (the riser of an unseen step, a plank's edge) is lifted this much higher for the rest
+  // of its swing and set down at the end as planned, the way animals and legged robots
+  // step over what they tripped on. 0 (the default) turns the reflex off: it lets the
+  // pace and the gallop, whose 4 cm swings stub a 5 cm step, climb it, but it takes a
+  // foot that scuffs the ground mid-swing for a stumble, and the running trot's do.
+  double stumble_lift_m = 0.0;
 
   // Inverted-pendulum foot placement: feedback k_fb (v_ref - v_des) sqrt(h / g),
   // feed-forward gain * v_des T_stance / 2, both clamped to +-step_limit fore-aft and
@@ -73,6 +80,7 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("swing_apex_phase"), s.swing_apex_phase, param::with_typical(param::closed(0.1, 0.9), 0.3, 0.7));
     f(std::string_view("swing_fore_aft_end"), s.swing_fore_aft_end, param::with_typical(param::open_closed(0.0, 1.0), 0.3, 1.0));
     f(std::string_view("swing_lateral_start"), s.swing_lateral_start, param::with_typical(param::closed_open(0.0, 1.0), 0.0, 0.6));
+    f(std::string_view("stumble_lift_m"), s.stumble_lift_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.1));
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
     f(std::string_view("placement_feedforward_gain"), s.placement_feedforward_gain, param::with_typical(param::closed(0.0, 3.0), 0.0, 2.0));

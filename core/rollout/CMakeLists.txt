@@ -10,7 +10,8 @@ add_library(pronk_rollout STATIC
   robot_limits.cpp
   scenario.cpp
   stress.cpp
+  trace.cpp
 )
 target_include_directories(pronk_rollout PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pronk_rollout PUBLIC pronk_sim pronk_actuate pronk_estimate pronk_control pronk_motion pronk_gait pronk_random)
-target_link_libraries(pronk_rollout PRIVATE TBB::tbb)
+target_link_libraries(pronk_rollout PRIVATE TBB::tbb pronk_io)

@@ -254,6 +254,7 @@ RolloutResult run_rollout(const model::RobotModel& model, const Setup& setup, co
   for (long i = 0; i < steps; ++i) {
     sim.step();
     recorder.record(sim);
+    if (options.on_step) options.on_step(sim);
     if (options.stop_on_fall && sim.fall().fell) break;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

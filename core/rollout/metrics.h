@@ -4,6 +4,7 @@
 // the footfalls of each leg from its contacts (duty factor, touch-down lag), flight,
 // peak joint speed and power, and the integrals the optimizer's cost terms (eq. 3) use.
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,8 @@ class MetricsRecorder {
 struct RolloutOptions {
   double seconds = 20.0;              // of gait, after the settle phase
   bool stop_on_fall = true;
+  // Called after every physics step (telemetry, the trace CSV); may be empty.
+  std::function<void(const Simulation&)> on_step;
 };
 
 struct RolloutResult {

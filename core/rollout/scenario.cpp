@@ -27,7 +27,7 @@ double obstacle_edge_x(const model::RobotModel& model, const Setup& setup, const
 }
 
 ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup_in, const Scenario& sc,
-                            double seconds) {
+                            double seconds, const std::function<void(const Simulation&)>& on_step) {
   const auto wall_start = std::chrono::steady_clock::now();
   Setup setup = setup_in;
   if (sc.ground_friction) setup.simulation.ground_friction = *sc.ground_friction;
@@ -92,6 +92,7 @@ ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup_i
     }
     sim.step();
     recorder.record(sim);
+    if (on_step) on_step(sim);
     if (box && !result.obstacle_reached) {
       for (const auto& f : sim.state().feet)
         if (f.contact && f.position.x() >= area_x0 && f.position.x() <= area_x1) result.obstacle_reached = true;

@@ -4,6 +4,7 @@
 // friction, a payload the controller does not know of), the robot's sensing and actuation
 // (noise seed, extra delay) or pushes the trunk, and leaves the preset's parameters as
 // they are.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,7 +61,8 @@ struct ScenarioResult {
 double obstacle_edge_x(const model::RobotModel& model, const Setup& setup, const PathPlace& place, double seconds);
 
 // `seconds` of gait after settling under the scenario.
+// `on_step`, if given, is called after every physics step (the trace CSV).
 ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup, const Scenario& scenario,
-                            double seconds);
+                            double seconds, const std::function<void(const Simulation&)>& on_step = {});
 
 }  // namespace pronk::rollout

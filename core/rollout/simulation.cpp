@@ -1,6 +1,10 @@
 #include "rollout/simulation.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "control/leg_control.h"
+#include "gait/legs.h"
 
 namespace pronk::rollout {
 namespace {
@@ -16,6 +20,38 @@ sim::WorldSettings world_settings(const Setup& s) {
   w.time_step_s = s.simulation.time_step_s;
   w.ground_friction = s.simulation.ground_friction;
   return w;
+}
+
+// The settling stand: each joint holds the standing pose with the actuators' PD, on top
+// of the torque that carries the leg's share of the body's weight (the stance force of a
+// static stand, tau = -J^T F, and the leg's own gravity). Without that feed-forward the
+// PD sags until its error carries the weight: 3 cm on StarlETH's soft knees, and on a
+// low-friction floor the sagging legs splay and slide, so the gait started from a
+// crouch on slipping feet (and the estimator from a tilt it took for real).
+control::JointCommand settle_command(const model::RobotModel& model, const model::JointVector& stand,
+                                     const control::Measurement& m, const control::LegControlParams& legs) {
+  control::JointCommand c;
+  const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
+  const Eigen::Vector3d gravity_base = R.transpose() * Eigen::Vector3d(0, 0, -9.81);
+  // The weight shared between the fore and hind pairs as the centre of mass lies between
+  // their feet (a static stand's moment balance), split evenly left and right.
+  std::array<double, model::kNumLegs> foot_x{};
+  for (int leg = 0; leg < model::kNumLegs; ++leg)
+    foot_x[leg] = model.foot_position(leg, stand.segment<3>(3 * leg)).x();
+  const double fore_x = 0.5 * (foot_x[0] + foot_x[1]), hind_x = 0.5 * (foot_x[2] + foot_x[3]);
+  const double com_x = model.com(stand).x();
+  const double fore_share = fore_x > hind_x ? std::clamp((com_x - hind_x) / (fore_x - hind_x), 0.0, 1.0) : 0.5;
+  const double weight = model.total_mass() * 9.81;
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    const model::LegJoints q = m.q.segment<3>(3 * leg);
+    const double share = 0.5 * (gait::is_fore(leg) ? fore_share : 1.0 - fore_share);
+    control::command_support_leg(model, leg, q, R, Eigen::Vector3d(0, 0, share * weight),
+                                 model.gravity_torques(leg, q, gravity_base), c);
+    c.q_des.segment<3>(3 * leg) = stand.segment<3>(3 * leg);
+    c.kp.segment<3>(3 * leg) = legs.kp();
+    c.kd.segment<3>(3 * leg) = legs.kd();
+  }
+  return c;
 }
 
 }  // namespace
@@ -90,14 +126,9 @@ void Simulation::step() {
     next_sense_s_ += controller_.period_s();
   }
   if (!walking()) {
-    // Settling: the joints hold the standing pose in the actuators' position mode.
-    const auto& legs = setup_.control.legs;
-    command_ = {};
-    for (int leg = 0; leg < model::kNumLegs; ++leg) {
-      command_.q_des.segment<3>(3 * leg) = stand_pose_.segment<3>(3 * leg);
-      command_.kp.segment<3>(3 * leg) = legs.kp();
-      command_.kd.segment<3>(3 * leg) = legs.kd();
-    }
+    // Settling: the joints hold the standing pose in the actuators' position mode,
+    // carrying the weight with a feed-forward torque.
+    command_ = settle_command(model_, stand_pose_, measurement_, setup_.control.legs);
   } else if (!controller_started_ || t >= next_tick_s_ - 1e-9) {
     // With a 1 ms physics step a 400 Hz controller ticks every 2 or 3 steps; its dt is
     // the real time since the last tick, so the gait clock never drifts.

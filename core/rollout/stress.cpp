@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -52,7 +53,18 @@ std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o) {
     out.push_back({.name = "noise_seed_" + std::to_string(seed), .sensor_noise = true,
                    .noise_seed = static_cast<double>(seed)});
   out.push_back({.name = "extra_delay_1_tick", .extra_delay_s = 1.0 / setup.control.control_rate_hz});
-  return out;
+  if (o.only.empty()) return out;
+  std::vector<Scenario> chosen;
+  for (const auto& name : o.only) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const Scenario& sc) { return sc.name == name; });
+    if (it == out.end()) {
+      std::string names;
+      for (const auto& sc : out) names += (names.empty() ? "" : ", ") + sc.name;
+      throw std::invalid_argument("no stress scenario is named '" + name + "'; the suite has " + names);
+    }
+    chosen.push_back(*it);
+  }
+  return chosen;
 }
 
 std::vector<ScenarioResult> run_scenarios(const model::RobotModel& model, const std::vector<Setup>& setups,

@@ -30,8 +30,12 @@ struct StressOptions {
   double seconds = 10.0;
   int noise_seeds = 5;
   int threads = 0;          // <= 0: as many as the machine has
+  // Names of the scenarios to run (empty: all); an unknown name throws
+  // std::invalid_argument listing the suite's names.
+  std::vector<std::string> only;
 };
 
+// The suite's scenarios, in order, after StressOptions::only.
 std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& options);
 
 struct StressEntry {

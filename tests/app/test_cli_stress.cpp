@@ -4,6 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
 #include "run_command.h"
 
 using pronk::test::run_pronk;
@@ -60,3 +64,33 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 // The presets that pass the whole suite today; issue 10 tracks the rest (docs/results.md).
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset, ::testing::Values("stand", "trot", "walking_trot"));
+
+TEST(CliStress, OnlyRunsTheNamedScenariosAndTracesOne) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pronk_stress_trace_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string csv = (dir / "plank.csv").string();
+  auto r = run_pronk("stress --preset " + preset("walking_trot") +
+                     " --json --seconds 2 --only slippery_plank,nominal --trace " + csv);
+  EXPECT_EQ(r.status, 1);   // --trace takes one scenario
+  EXPECT_NE(r.err.find("exactly one scenario"), std::string::npos) << r.err;
+  r = run_pronk("stress --preset " + preset("walking_trot") + " --json --seconds 2 --only slippery_plank,nominal");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("scenarios").size(), 2u);
+  EXPECT_EQ(j["scenarios"][0]["name"], "slippery_plank");   // in the order asked
+  EXPECT_EQ(j["scenarios"][1]["name"], "nominal");
+  r = run_pronk("stress --preset " + preset("walking_trot") + " --seconds 2 --only nominal --trace " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header, row;
+  ASSERT_TRUE(std::getline(in, header));
+  EXPECT_EQ(header.rfind("time_s,gait_time_s,", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(in, row)) ++rows;
+  EXPECT_NEAR(rows, 800, 2);   // 2 s at 400 Hz
+  r = run_pronk("stress --preset " + preset("walking_trot") + " --only no_such_scenario");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no_such_scenario"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("slippery_plank"), std::string::npos) << r.err;   // lists what there is
+  std::filesystem::remove_all(dir);
+}

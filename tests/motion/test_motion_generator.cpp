@@ -275,3 +275,77 @@ TEST(MotionGenerator, HipHeightCurvesPitchTheBody) {
   // Hind hips 3 cm low: the nose points up, pitch atan2(-0.03, 0.505).
   EXPECT_NEAR(min_pitch, std::atan2(-0.03, 0.505), 1e-4);
 }
+
+namespace {
+
+// A trot played back with perfect tracking until RF is `phase` into a swing, then one
+// tick on which RF meets something (contact sensed, the foot where it was), then
+// perfect tracking again with RF held where the plan puts it. Returns RF's planned
+// position on each tick after the contact, with its swing phase.
+struct SwingSample {
+  double phase;
+  Eigen::Vector3d foot;
+};
+std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase, Eigen::Vector3d* met = nullptr) {
+  MotionParams p;
+  p.stumble_lift_m = lift_m;
+  MotionGenerator mg(pattern("trot"), p, geometry());
+  const double dt = 0.0025;
+  MeasuredState s = standing();
+  const MotionPlan* plan = &mg.update(0.0, s, {0.2, 0.0, 0.0});
+  bool was_stance = plan->legs[gait::RF].state == LegState::Stance;
+  // Wait for a swing that started in this playback.
+  for (int i = 0; i < 4000; ++i) {
+    s = follow(*plan, s, dt);
+    plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+    const auto& rf = plan->legs[gait::RF];
+    if (rf.state == LegState::Stance) was_stance = true;
+    if (was_stance && rf.state == LegState::Swing && rf.phase >= contact_phase) break;
+  }
+  s = follow(*plan, s, dt);
+  s.foot_contact[gait::RF] = true;
+  if (met) *met = s.foot_position[gait::RF];
+  plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+  std::vector<SwingSample> out;
+  while (plan->legs[gait::RF].state == LegState::Swing) {
+    out.push_back({plan->legs[gait::RF].phase, plan->legs[gait::RF].foot_position});
+    s = follow(*plan, s, dt);
+    plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(StumbleReflex, AContactMidSwingLiftsTheFootAndSetsItDownAsPlanned) {
+  const auto plain = swing_after_contact(0.0, 0.4);
+  Eigen::Vector3d met;
+  const auto reflex = swing_after_contact(0.06, 0.4, &met);
+  ASSERT_EQ(plain.size(), reflex.size());
+  ASSERT_GT(plain.size(), 20u);
+  double most_above = 0.0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    const double above = reflex[i].foot.z() - plain[i].foot.z();
+    EXPECT_GE(above, -1e-9) << "phase " << plain[i].phase;
+    most_above = std::max(most_above, above);
+  }
+  // Lifted by the reflex's height (6 cm) at its top ...
+  EXPECT_NEAR(most_above, 0.06, 0.005);
+  // ... held 3 cm back from where it met something while it rises (so it does not push
+  // on into it) ...
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(reflex[i].foot.x(), met.x() - 0.03, 1e-3) << i;
+    EXPECT_NEAR(reflex[i].foot.y(), met.y(), 1e-3) << i;
+  }
+  // ... and back on the planned path for the touch-down.
+  EXPECT_NEAR(reflex.back().foot.z(), plain.back().foot.z(), 0.005);
+  EXPECT_NEAR(reflex.back().foot.x(), plain.back().foot.x(), 0.005);
+}
+
+TEST(StumbleReflex, AContactWhileTheFootIsStillLeavingTheGroundIsNoStumble) {
+  const auto plain = swing_after_contact(0.0, 0.05);
+  const auto reflex = swing_after_contact(0.06, 0.05);
+  ASSERT_EQ(plain.size(), reflex.size());
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    EXPECT_NEAR((reflex[i].foot - plain[i].foot).norm(), 0.0, 1e-12) << "phase " << plain[i].phase;
+}

@@ -1,0 +1,57 @@
+// pronk eval end to end: the --json keys a script relies on, the telemetry CSV of
+// --trace, and one clear error for a trace that cannot be written.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "run_command.h"
+
+using pronk::test::run_pronk;
+
+namespace {
+
+std::string preset(const char* name) { return std::string(PRONK_SOURCE_DIR) + "/presets/" + name + ".json"; }
+
+}  // namespace
+
+TEST(CliEval, JsonHasTheHonestMetrics) {
+  const auto r = run_pronk("eval --preset " + preset("pronk") + " --seconds 4 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"cost_of_transport", "hop_height_m", "simulation_only", "estimator"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j["hop_height_m"].get<double>(), 0.01);   // a pronk hops
+  EXPECT_GT(j["cost_of_transport"].get<double>(), 0.0);
+}
+
+TEST(CliEval, TraceWritesOneRowPerControlTick) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pronk_eval_trace_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string csv = (dir / "trot.csv").string();
+  auto r = run_pronk("eval --preset " + preset("walking_trot") + " --seconds 1.5 --trace " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header, row;
+  ASSERT_TRUE(std::getline(in, header));
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  for (const char* name : {"time_s", "cmd_forward_mps", "est_base_vel_x_mps", "true_base_vel_x_mps",
+                           "LF_HFE_tau_desired_nm", "LF_HFE_tau_applied_nm", "RH_KFE_power_w", "LH_planned_stance",
+                           "LH_contact_sensed", "RF_force_measured_z_n", "RF_phase"})
+    EXPECT_NE(header.find(name), std::string::npos) << name;
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    EXPECT_EQ(std::count(row.begin(), row.end(), ',') + 1, columns);
+  }
+  EXPECT_NEAR(rows, 600, 2);   // 1.5 s at 400 Hz
+  r = run_pronk("eval --preset " + preset("walking_trot") + " --seconds 1 --trace " + (dir / "no" / "t.csv").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--trace"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no/t.csv"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
