@@ -2,4 +2,5 @@
 pronk_add_test(test_locomotion SOURCES rollout/test_locomotion.cpp LIBS pronk_rollout)
 pronk_add_test(test_presets SOURCES rollout/test_presets.cpp LIBS pronk_rollout pronk_preset)
 pronk_add_test(test_stress SOURCES rollout/test_stress.cpp LIBS pronk_rollout pronk_preset pronk_optimize)
+pronk_add_test(test_metrics UNIT SOURCES rollout/test_metrics.cpp LIBS pronk_rollout)
 pronk_add_test(test_trace SOURCES rollout/test_trace.cpp LIBS pronk_rollout pronk_preset pronk_io)

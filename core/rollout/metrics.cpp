@@ -36,15 +36,20 @@ double circular_mean(const std::vector<double>& phases) {
 }  // namespace
 
 MetricsRecorder::MetricsRecorder(const Simulation& sim, double warmup_cycles)
-    : dt_(sim.setup().simulation.time_step_s),
-      warmup_s_(warmup_cycles * sim.setup().gait.cycle_fore_s),
-      cycle_s_(sim.setup().gait.cycle_fore_s),
-      steady_from_s_((sim.setup().command.ramp_strides + 1.0) * sim.setup().gait.cycle_fore_s) {
+    : MetricsRecorder(sim.model(), sim.setup(), warmup_cycles) {}
+
+MetricsRecorder::MetricsRecorder(const model::RobotModel& model, const Setup& setup, double warmup_cycles)
+    : model_(&model),
+      contact_force_n_(setup.simulation.sensor.contact_force_n),
+      dt_(setup.simulation.time_step_s),
+      warmup_s_(warmup_cycles * setup.gait.cycle_fore_s),
+      cycle_s_(setup.gait.cycle_fore_s),
+      steady_from_s_((setup.command.ramp_strides + 1.0) * setup.gait.cycle_fore_s) {
   m_.body_height_m = {1e9, -1e9};
   m_.pitch_rad = {1e9, -1e9};
   m_.roll_rad = {1e9, -1e9};
   m_.range_used_rad = 1e9;
-  const auto& g = sim.setup().gait;
+  const auto& g = setup.gait;
   const double lags[4] = {0.0, g.lag_fore, g.lag_pair, g.lag_pair + g.lag_hind * g.cycle_hind_s / g.cycle_fore_s};
   for (int leg = 0; leg < 4; ++leg) {
     m_.legs[leg].planned_duty_factor = gait::is_fore(leg) ? g.duty_fore : g.duty_hind;
@@ -54,12 +59,24 @@ MetricsRecorder::MetricsRecorder(const Simulation& sim, double warmup_cycles)
 }
 
 void MetricsRecorder::record(const Simulation& sim) {
-  const sim::RobotState& s = sim.state();
   if (!sim.walking()) return;
-  const double t = sim.gait_time_s();
+  MetricsSample x;
+  x.gait_time_s = sim.gait_time_s();
+  x.state = &sim.state();
+  x.command = sim.command();
+  x.estimate = sim.ticked() ? &sim.measurement() : nullptr;
+  x.controller_clamped = sim.actuators().state().controller_clamped;
+  x.hardware_limited = sim.actuators().state().hardware_limited;
+  record(x);
+}
+
+void MetricsRecorder::record(const MetricsSample& x) {
+  if (x.gait_time_s < 0.0 || x.state == nullptr) return;
+  const sim::RobotState& s = *x.state;
+  const double t = x.gait_time_s;
   const Eigen::Matrix3d R = s.base_pose.linear();
   const Eigen::Vector3d p = s.base_pose.translation();
-  const double contact_force = sim.setup().simulation.sensor.contact_force_n;
+  const double contact_force = contact_force_n_;
   if (first_) {
     start_ = p;
     heading0_ = heading_of(R);
@@ -78,7 +95,7 @@ void MetricsRecorder::record(const Simulation& sim) {
   m_.pitch_rad = {std::min(m_.pitch_rad[0], pitch), std::max(m_.pitch_rad[1], pitch)};
   m_.roll_rad = {std::min(m_.roll_rad[0], roll), std::max(m_.roll_rad[1], roll)};
 
-  const motion::Command cmd = sim.command();
+  const motion::Command& cmd = x.command;
   command_sum_ += cmd.forward_mps * dt_;
   if (t >= cycle_s_) {
     const Eigen::Vector3d v_heading = Eigen::AngleAxisd(-heading_of(R), Eigen::Vector3d::UnitZ()) * s.base_linear_velocity;
@@ -97,7 +114,7 @@ void MetricsRecorder::record(const Simulation& sim) {
     contact[leg] = foot_in_contact(s.feet[leg], contact_force);
     any_contact |= contact[leg];
   }
-  const double com_z = (s.base_pose * sim.model().com(s.q)).z();
+  const double com_z = (s.base_pose * model_->com(s.q)).z();
   const long stride = static_cast<long>(std::floor(t / cycle_s_));
   if (stride != stride_index_) {
     close_stride();
@@ -112,8 +129,8 @@ void MetricsRecorder::record(const Simulation& sim) {
     stride_support_s_ += dt_;
   }
 
-  if (sim.ticked()) {
-    const control::Measurement& e = sim.measurement();
+  if (x.estimate) {
+    const control::Measurement& e = *x.estimate;
     estimate_v2_sum_ += (e.base_linear_velocity - s.base_linear_velocity).squaredNorm();
     ++estimate_samples_;
     m_.estimate_position_drift_m = (e.base_position - p).head<2>().norm();
@@ -123,7 +140,7 @@ void MetricsRecorder::record(const Simulation& sim) {
   }
 
   // Joint effort and limits.
-  const auto& model = sim.model();
+  const auto& model = *model_;
   for (int j = 0; j < model::kNumJoints; ++j) {
     const double tau = s.tau[j], dq = s.dq[j], power = tau * dq;
     EffortIntegrals& e = m_.effort;
@@ -135,8 +152,8 @@ void MetricsRecorder::record(const Simulation& sim) {
     e.joint_speed_excess += over_speed * over_speed * dt_;
     const double over_power = std::max(0.0, std::abs(power) - kPowerPenaltyFrom);
     e.power_excess += over_power * over_power * dt_;
-    if (sim.actuators().state().controller_clamped[j]) e.clamped_time_s += dt_;
-    if (sim.actuators().state().hardware_limited[j] || s.clamped[j]) e.hardware_limited_time_s += dt_;
+    if (x.controller_clamped[j]) e.clamped_time_s += dt_;
+    if (x.hardware_limited[j] || s.clamped[j]) e.hardware_limited_time_s += dt_;
     const double margin = std::min(s.q[j] - model.joint(j).lower_rad, model.joint(j).upper_rad - s.q[j]);
     if (margin < 0.01) e.joint_limit_time_s += dt_;
     m_.range_used_rad = std::min(m_.range_used_rad, margin);
@@ -192,10 +209,19 @@ void MetricsRecorder::close_stride() {
 }
 
 RolloutMetrics MetricsRecorder::finish(const Simulation& sim, double wall_seconds) const {
+  MetricsEnd end;
+  end.fell = sim.fall().fell;
+  end.fall_reason = sim.fall().reason;
+  end.fall_gait_time_s = end.fell ? sim.fall_time_s() - sim.setup().simulation.settle_s : -1.0;
+  end.total_time_s = sim.time_s();
+  return finish(end, wall_seconds);
+}
+
+RolloutMetrics MetricsRecorder::finish(const MetricsEnd& end, double wall_seconds) const {
   RolloutMetrics m = m_;
-  m.fell = sim.fall().fell;
-  m.fall_reason = sim.fall().reason;
-  m.fall_time_s = m.fell ? sim.fall_time_s() - sim.setup().simulation.settle_s : -1.0;
+  m.fell = end.fell;
+  m.fall_reason = end.fall_reason;
+  m.fall_time_s = end.fell ? end.fall_gait_time_s : -1.0;
   if (samples_ == 0) {
     m.body_height_m = m.pitch_rad = m.roll_rad = {0, 0};
     m.range_used_rad = 0;
@@ -212,9 +238,9 @@ RolloutMetrics MetricsRecorder::finish(const Simulation& sim, double wall_second
   m.hop_height_m = mean_of(m.hop_height_per_stride_m);
   m.foot_clearance_m = mean_of(m.foot_apex_per_swing_m);
   const double travelled = (end_evaluated_ - start_evaluated_).head<2>().norm();
-  const double weight_n = sim.model().total_mass() * 9.81;
+  const double weight_n = model_->total_mass() * 9.81;
   m.cost_of_transport = travelled > 0.05 ? positive_work_j_ / (weight_n * travelled) : 0.0;
-  const double total_s = sim.time_s();
+  const double total_s = end.total_time_s;
   m.real_time_factor = wall_seconds > 0 ? total_s / wall_seconds : 0.0;
 
   auto phases = [&](const std::vector<double>& times) {

@@ -78,16 +78,41 @@ struct RolloutMetrics {
   double real_time_factor = 0.0;
 };
 
-// Accumulates RolloutMetrics from a Simulation, one physics step at a time.
+// One physics step as the recorder sees it: what a Simulation gives at every step, or a
+// synthetic sequence in a test.
+struct MetricsSample {
+  double gait_time_s = 0.0;                    // negative while settling (not recorded)
+  const sim::RobotState* state = nullptr;      // the truth
+  motion::Command command;
+  const control::Measurement* estimate = nullptr;   // the controller's input at a control tick; else null
+  std::array<bool, model::kNumJoints> controller_clamped{};   // the actuators' flags of this step
+  std::array<bool, model::kNumJoints> hardware_limited{};
+};
+
+// How a roll-out ended, for MetricsRecorder::finish.
+struct MetricsEnd {
+  bool fell = false;
+  std::string fall_reason;
+  double fall_gait_time_s = -1.0;
+  double total_time_s = 0.0;                   // simulated, settling included
+};
+
+// Accumulates RolloutMetrics from a Simulation (or MetricsSamples), one physics step at a time.
 class MetricsRecorder {
  public:
   // The first `warmup_cycles` fore cycles of the gait are left out of footfall statistics.
+  // `model` must outlive the recorder.
+  MetricsRecorder(const model::RobotModel& model, const Setup& setup, double warmup_cycles = 2.0);
   explicit MetricsRecorder(const Simulation& sim, double warmup_cycles = 2.0);
   void record(const Simulation& sim);
+  void record(const MetricsSample& sample);
   RolloutMetrics finish(const Simulation& sim, double wall_seconds) const;
+  RolloutMetrics finish(const MetricsEnd& end, double wall_seconds) const;
 
  private:
   void close_stride();
+  const model::RobotModel* model_;
+  double contact_force_n_;
   double estimate_v2_sum_ = 0.0;
   long estimate_samples_ = 0;
   RolloutMetrics m_;

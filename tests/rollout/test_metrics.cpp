@@ -1,0 +1,152 @@
+// The roll-out metrics on synthetic contact sequences, where every figure is known in
+// advance: a pronk (all feet together, a flight phase with a hop of known height) and a
+// trot (diagonal pairs half a cycle apart, no flight). No physics: the recorder sees
+// exactly the states written here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rollout/metrics.h"
+
+using namespace pronk;
+
+namespace {
+
+const model::RobotModel& starleth() {
+  static const model::RobotModel m = model::RobotModel::load_default();
+  return m;
+}
+
+constexpr double kCycle = 0.5, kDt = 0.001, kSpeed = 0.2, kHop = 0.03, kFootApex = 0.05, kBaseZ = 0.40;
+
+rollout::Setup setup_with(double duty, double lag_fore, double lag_pair, double lag_hind) {
+  rollout::Setup s;
+  s.gait.cycle_fore_s = s.gait.cycle_hind_s = kCycle;
+  s.gait.duty_fore = s.gait.duty_hind = duty;
+  s.gait.lag_fore = lag_fore;
+  s.gait.lag_pair = lag_pair;
+  s.gait.lag_hind = lag_hind;
+  s.simulation.time_step_s = kDt;
+  s.command.ramp_strides = 0;
+  return s;
+}
+
+// Each leg's stance starts at its touch-down phase (LF 0) and lasts `duty`; in swing the
+// foot rises to kFootApex. In `pronk` mode the base hops kHop in the flight phase (all
+// feet up), and LF keeps 5 N on the ground for the first half of it (below the 10 N
+// sensor threshold, but not zero force). Joint 0 gives 2 W throughout.
+rollout::RolloutMetrics play(const rollout::Setup& setup, const std::array<double, 4>& touchdown_phase,
+                             bool pronk, double seconds = 6.0) {
+  rollout::MetricsRecorder rec(starleth(), setup);
+  const double duty = setup.gait.duty_fore;
+  sim::RobotState s;
+  s.q.setZero();
+  s.dq.setZero();
+  s.tau.setZero();
+  s.tau[0] = 1.0;
+  s.dq[0] = 2.0;
+  const long steps = std::lround(seconds / kDt);
+  for (long i = 0; i < steps; ++i) {
+    const double t = i * kDt;
+    const double phase = std::fmod(t / kCycle, 1.0);
+    double z = kBaseZ;
+    if (pronk && phase >= duty) {
+      const double u = (phase - duty) / (1.0 - duty) * 2.0 - 1.0;   // -1 .. 1 over the flight
+      z += kHop * (1.0 - u * u);
+    }
+    s.time_s = t;
+    s.base_pose = Eigen::Isometry3d::Identity();
+    s.base_pose.translation() = Eigen::Vector3d(kSpeed * t, 0.0, z);
+    s.base_orientation = Eigen::Quaterniond::Identity();
+    s.base_linear_velocity = Eigen::Vector3d(kSpeed, 0.0, 0.0);
+    for (int leg = 0; leg < 4; ++leg) {
+      const double leg_phase = std::fmod(phase - touchdown_phase[leg] + 1.0, 1.0);
+      auto& f = s.feet[leg];
+      const double r = starleth().leg(leg).foot_radius_m;
+      const bool stance = leg_phase < duty;
+      f.contact = stance;
+      f.force = Eigen::Vector3d(0, 0, stance ? 60.0 : 0.0);
+      const double swing = stance ? 0.0 : (leg_phase - duty) / (1.0 - duty);
+      f.position = Eigen::Vector3d(kSpeed * t, 0.0, r + kFootApex * std::sin(M_PI * swing));
+      if (pronk && leg == 0 && !stance && swing < 0.5) {
+        f.contact = true;
+        f.force.z() = 5.0;
+      }
+    }
+    rollout::MetricsSample x;
+    x.gait_time_s = t;
+    x.state = &s;
+    x.command.forward_mps = kSpeed;
+    rec.record(x);
+  }
+  rollout::MetricsEnd end;
+  end.total_time_s = seconds;
+  return rec.finish(end, 1.0);
+}
+
+}  // namespace
+
+TEST(MetricsOnASyntheticPronk, FlightHopDutyLagsAndWork) {
+  const auto m = play(setup_with(0.6, 0.0, 0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, true);
+  EXPECT_FALSE(m.fell);
+  EXPECT_NEAR(m.mean_speed_mps, kSpeed, 1e-3);
+  EXPECT_NEAR(m.steady_speed_mps, kSpeed, 1e-9);
+  // Flight: 40 % of the time below the 10 N threshold, 20 % with no force at all.
+  EXPECT_NEAR(m.flight_fraction, 0.4, 0.005);
+  EXPECT_NEAR(m.flight_fraction_zero_force, 0.2, 0.005);
+  EXPECT_NEAR(m.planned_flight_fraction, 0.4, 1e-9);
+  // The hop: the centre of mass (with the base, the joints are still) rises 3 cm above its
+  // height in support, in every evaluated stride.
+  ASSERT_GE(m.hop_height_per_stride_m.size(), 8u);
+  for (double h : m.hop_height_per_stride_m) EXPECT_NEAR(h, kHop, 1e-4);
+  EXPECT_NEAR(m.hop_height_m, kHop, 1e-4);
+  EXPECT_NEAR(m.foot_clearance_m, kFootApex, 1e-4);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR(m.legs[leg].duty_factor, 0.6, 0.005) << leg;
+    EXPECT_NEAR(std::remainder(m.legs[leg].touchdown_lag, 1.0), 0.0, 0.005) << leg;
+  }
+  EXPECT_NEAR(m.mean_stride_s, kCycle, 1e-6);
+  // 2 W of positive work over the evaluated 4 s, 0.8 m travelled.
+  const double weight = starleth().total_mass() * 9.81;
+  EXPECT_NEAR(m.cost_of_transport, 2.0 * 4.0 / (weight * 0.8), 0.01 * 2.0 * 4.0 / (weight * 0.8));
+  EXPECT_NEAR(m.peak_power_w, 2.0, 1e-12);
+  EXPECT_NEAR(m.body_height_m[1] - m.body_height_m[0], kHop, 1e-4);
+}
+
+TEST(MetricsOnASyntheticTrot, DiagonalLagsAndNoFlight) {
+  // Trot: RF and LH half a cycle after LF, RH with LF.
+  const auto m = play(setup_with(0.5, 0.5, 0.5, 0.5), {0.0, 0.5, 0.5, 0.0}, false);
+  EXPECT_NEAR(m.flight_fraction, 0.0, 0.005);
+  EXPECT_NEAR(m.hop_height_m, 0.0, 1e-9);   // the base stays at one height
+  const double expected_lag[4] = {0.0, 0.5, 0.5, 0.0};
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR(m.legs[leg].duty_factor, 0.5, 0.005) << leg;
+    EXPECT_NEAR(m.legs[leg].touchdown_lag, expected_lag[leg], 0.005) << leg;
+    EXPECT_NEAR(m.legs[leg].planned_touchdown_lag, expected_lag[leg], 1e-9) << leg;
+  }
+}
+
+TEST(MetricsOnASyntheticTrot, ABounceShorterThanTwentyMillisecondsIsNoNewFootfall) {
+  rollout::Setup setup = setup_with(0.5, 0.5, 0.5, 0.5);
+  rollout::MetricsRecorder rec(starleth(), setup);
+  sim::RobotState s;
+  for (int leg = 0; leg < 4; ++leg) {
+    s.feet[leg].contact = true;
+    s.feet[leg].force = Eigen::Vector3d(0, 0, 60);
+  }
+  // LF: down, up for 10 ms (a bounce), down again, then a real 100 ms swing.
+  for (long i = 0; i < 3000; ++i) {
+    const double t = i * kDt;
+    const bool lf_up = (t >= 1.50 && t < 1.51) || (t >= 2.0 && t < 2.1);
+    s.feet[0].contact = !lf_up;
+    s.feet[0].force.z() = lf_up ? 0.0 : 60.0;
+    rollout::MetricsSample x;
+    x.gait_time_s = t;
+    x.state = &s;
+    rec.record(x);
+  }
+  const auto m = rec.finish(rollout::MetricsEnd{}, 1.0);
+  ASSERT_EQ(m.legs[0].touchdowns_s.size(), 1u);   // the one after the real swing
+  EXPECT_NEAR(m.legs[0].touchdowns_s[0], 2.1, 1e-9);
+  EXPECT_EQ(m.legs[0].liftoffs_s.size(), 1u);
+}
