@@ -9,6 +9,7 @@ if(TARGET pronk_gui)
   pronk_add_test(test_gui_headless SOURCES gui/headless_gui.cpp gui/test_gui_headless.cpp gui/test_gui_fast_input.cpp
     LIBS pronk_gui)
   pronk_add_test(test_gui_stress SOURCES gui/headless_gui.cpp gui/test_gui_stress.cpp LIBS pronk_gui)
+  pronk_add_test(test_gui_plots_export SOURCES gui/headless_gui.cpp gui/test_gui_plots_export.cpp LIBS pronk_gui)
 endif()
 if(TARGET pronk)
   pronk_add_test(test_gui_smoke SOURCES gui/test_gui_smoke.cpp LIBS pronk_render)

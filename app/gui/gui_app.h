@@ -108,6 +108,10 @@ class GuiApp {
   bool open(const std::filesystem::path& path);
   void start_optimizer();
   void start_stress();  // the Stress button: the suite on the edited parameters
+  // The plots tab's Export CSV button: the signal window to `path` (atomically); false
+  // and a message in the tab if it could not be written.
+  bool export_plots(const std::filesystem::path& path);
+  std::filesystem::path& plots_export_path() { return plots_export_path_; }
   void preview_best(bool on);
   bool apply_best();
 
@@ -187,6 +191,8 @@ class GuiApp {
   std::unordered_map<std::string, std::pair<ImVec2, ImVec2>> item_rects_;
   std::unordered_map<std::string, std::string> item_texts_;
   int plot_joint_ = 1;  // LF_HFE
+  std::filesystem::path plots_export_path_ = "pronk_plots.csv";   // in the working folder
+  std::string plots_export_message_;
   long frames_ = 0;
   double frame_ms_ = 0.0, frame_acc_s_ = 0.0;
   int frame_acc_n_ = 0;

@@ -11,6 +11,7 @@
 #include "gait/legs.h"
 #include "gui/gui_app.h"
 #include "gui/plot_widget.h"
+#include "io/atomic_file.h"
 #include "render/scene_from_state.h"
 
 namespace pronk::gui {
@@ -19,6 +20,17 @@ namespace {
 constexpr float kSpeedLimit_radps = 8.0f;  // Section III-A: speeds above 80 % of it cost
 constexpr float kPowerLimit_w = 150.0f;
 }  // namespace
+
+bool GuiApp::export_plots(const std::filesystem::path& path) {
+  try {
+    io::write_file_atomically(path, live_->signals().csv());
+    plots_export_message_ = "wrote " + std::to_string(live_->signals().samples().size()) + " samples to " + path.string();
+    return true;
+  } catch (const io::IoError& e) {
+    plots_export_message_ = std::string("export failed: ") + e.what();
+    return false;
+  }
+}
 
 void GuiApp::draw_plots_panel() {
   const float fs = ImGui::GetFontSize();
@@ -31,6 +43,15 @@ void GuiApp::draw_plots_panel() {
   }
   ImGui::SameLine();
   ImGui::TextDisabled("last %.0f s", live_->signals().window_s());
+  ImGui::SameLine();
+  if (ImGui::Button("Export CSV")) export_plots(plots_export_path_);
+  note("plots.export");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Write the window's signals, every joint, to %s", plots_export_path_.string().c_str());
+  if (!plots_export_message_.empty()) {
+    ImGui::TextWrapped("%s", plots_export_message_.c_str());
+    note_text("plots.export_message", plots_export_message_);
+  }
 
   const std::size_t n = samples.size();
   std::vector<float> t(n), td(n), ta(n), sp(n), pw(n), hz(n), pitch(n);

@@ -1,6 +1,7 @@
 #include "gui/signal_history.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace pronk::gui {
 
@@ -25,6 +26,39 @@ void SignalHistory::offer(const sim::RobotState& s) {
   for (int leg = 0; leg < model::kNumLegs; ++leg) x.contact[leg] = s.feet[leg].contact;
   samples_.push_back(x);
   while (!samples_.empty() && samples_.front().time_s < x.time_s - window_s_) samples_.pop_front();
+}
+
+std::string SignalHistory::csv() const {
+  static constexpr const char* kJoints[] = {"HAA", "HFE", "KFE"};
+  static constexpr const char* kLegs[] = {"LF", "RF", "LH", "RH"};
+  std::string out = "time_s";
+  for (const char* leg : kLegs)
+    for (const char* j : kJoints)
+      for (const char* col : {"_tau_desired_nm", "_tau_applied_nm", "_dq_radps", "_power_w"})
+        out += std::string(",") + leg + "_" + j + col;
+  out += ",true_base_pos_z_m,true_pitch_rad";
+  for (const char* leg : kLegs) out += std::string(",") + leg + "_contact";
+  out += "\n";
+  char buf[32];
+  auto add = [&](double v) {
+    std::snprintf(buf, sizeof buf, ",%.6g", v);
+    out += buf;
+  };
+  for (const SignalSample& x : samples_) {
+    std::snprintf(buf, sizeof buf, "%.6g", x.time_s);
+    out += buf;
+    for (int j = 0; j < model::kNumJoints; ++j) {
+      add(x.tau_desired[j]);
+      add(x.tau_applied[j]);
+      add(x.speed[j]);
+      add(x.power[j]);
+    }
+    add(x.body_height_m);
+    add(x.pitch_rad);
+    for (bool c : x.contact) add(c ? 1.0 : 0.0);
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace pronk::gui

@@ -6,6 +6,7 @@
 // same at every simulation speed.
 #include <array>
 #include <deque>
+#include <string>
 
 #include "model/robot_model.h"
 #include "sim/world.h"
@@ -30,6 +31,9 @@ class SignalHistory {
   void clear() { samples_.clear(); }
 
   const std::deque<SignalSample>& samples() const { return samples_; }
+  // The window as CSV, one row per sample, with the column names of the telemetry CSV
+  // (docs/telemetry.md) where the signal is the same: time_s, LF_HAA_tau_desired_nm, ...
+  std::string csv() const;
   double window_s() const { return window_s_; }
 
  private:
