@@ -44,7 +44,10 @@ struct ApsParams {
  private:
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
-    const param::Range cycle = param::positive(0.2, 3.0);
+    // Bounded on both sides: the diagram's figures step through every touch-down of both
+    // pairs over 100 fore cycles, so D_f / D_h far from 1 (1e9 s against 0.8 s) would
+    // take forever; no legged gait has a cycle outside 0.05-60 s.
+    const param::Range cycle = param::with_typical(param::closed(0.05, 60.0), 0.2, 3.0);
     // A duty factor of 1 keeps the pair on the ground for the whole cycle: standing.
     const param::Range duty = param::with_typical(param::open_closed(0.0, 1.0), 0.1, 0.9);
     const param::Range lag = param::closed(0.0, 1.0);

@@ -1,5 +1,7 @@
 #include "preset/preset.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -34,6 +36,28 @@ std::string without_exception_tag(const char* what) {
   std::string s(what);
   const auto close = s.find("] ");
   return s.rfind("[json.exception.", 0) == 0 && close != std::string::npos ? s.substr(close + 2) : s;
+}
+
+// Where a number nlohmann could not hold (1e999 overflows a double) stands in the text,
+// and after which key: nlohmann names the literal but not its place.
+std::string locate_number(std::string_view text, const std::string& literal) {
+  std::size_t at = text.find(literal);
+  while (at != std::string_view::npos) {
+    std::size_t b = at;
+    while (b > 0 && std::isspace(static_cast<unsigned char>(text[b - 1]))) --b;
+    if (b > 0 && (text[b - 1] == ':' || text[b - 1] == '[' || text[b - 1] == ',')) break;
+    at = text.find(literal, at + 1);
+  }
+  if (at == std::string_view::npos) return "";
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  std::string where = " at line " + std::to_string(line);
+  const std::size_t colon = text.rfind(':', at);
+  if (colon != std::string_view::npos) {
+    const std::size_t close = text.rfind('"', colon);
+    const std::size_t open = close == std::string_view::npos || close == 0 ? std::string_view::npos : text.rfind('"', close - 1);
+    if (open != std::string_view::npos) where += ", the value of \"" + std::string(text.substr(open + 1, close - open - 1)) + "\"";
+  }
+  return where;
 }
 
 void read_text_field(const Json& root, const char* key, std::string& out, std::vector<param::FieldError>& errors) {
@@ -92,6 +116,15 @@ Preset parse(std::string_view text, const std::string& source) {
   try {
     root = Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
+    fail(source, "not valid JSON: " + without_exception_tag(e.what()));
+  } catch (const Json::out_of_range& e) {
+    // "number overflow parsing '1e999'": a number beyond the range of a double.
+    const std::string what = e.what();
+    const auto q0 = what.find('\''), q1 = what.rfind('\'');
+    const std::string literal = q0 != std::string::npos && q1 > q0 ? what.substr(q0 + 1, q1 - q0 - 1) : "";
+    fail(source, "the number " + (literal.empty() ? std::string("") : literal + " ") + "is beyond the range of a double" +
+                     locate_number(text, literal) + " (expected a finite number)");
+  } catch (const Json::exception& e) {
     fail(source, "not valid JSON: " + without_exception_tag(e.what()));
   }
   return from_json(root, source);

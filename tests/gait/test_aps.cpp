@@ -29,10 +29,10 @@ TEST(ApsValidate, DefaultsAreValid) { EXPECT_TRUE(ApsParams{}.validate().empty()
 TEST(ApsValidate, DurationsMustBePositive) {
   ApsParams a;
   a.cycle_fore_s = 0.0;
-  EXPECT_EQ(only_error(a, "gait.cycle_fore_s"), "gait.cycle_fore_s is 0, expected a value > 0");
+  EXPECT_EQ(only_error(a, "gait.cycle_fore_s"), "gait.cycle_fore_s is 0, expected a value in [0.05, 60]");
   a = {};
   a.cycle_hind_s = -0.5;
-  EXPECT_EQ(only_error(a, "gait.cycle_hind_s"), "gait.cycle_hind_s is -0.5, expected a value > 0");
+  EXPECT_EQ(only_error(a, "gait.cycle_hind_s"), "gait.cycle_hind_s is -0.5, expected a value in [0.05, 60]");
 }
 
 TEST(ApsValidate, DutyFactorsAreInZeroToOneAndOneMeansStanding) {

@@ -1,6 +1,9 @@
 // `pronk gait`: the JSON contract of design.md, the built-in patterns, and field-level
 // errors with exit status 1 for bad presets (2 for usage).
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -21,10 +24,22 @@ struct Result {
 
 // One folder per test process: CTest runs these tests in parallel (-j), and a shared
 // stdout.txt would mix their outputs.
+std::filesystem::path temp_dir_path() {
+  return std::filesystem::path(PRONK_BINARY_DIR) / ("test_cli_gait_tmp_" + std::to_string(::getpid()));
+}
+
 std::filesystem::path temp_dir() {
-  auto dir = std::filesystem::path(PRONK_BINARY_DIR) / ("test_cli_gait_tmp_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
+  static const bool made = [] {
+    std::filesystem::create_directories(temp_dir_path());
+    // Removed when the test program ends, so runs do not pile folders up in the build.
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(temp_dir_path(), ec);
+    });
+    return true;
+  }();
+  (void)made;
+  return temp_dir_path();
 }
 
 std::string slurp(const std::filesystem::path& p) {
@@ -105,7 +120,7 @@ TEST(CliGait, InvalidApsValuesNameEachFieldAndExit1) {
   const Result r = pronk("gait --preset '" + file + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_hind_s is -1, expected a value > 0\n" +
+  EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_hind_s is -1, expected a value in [0.05, 60]\n" +
                        "pronk gait: " + file + ": gait.duty_fore is 1.2, expected a value in (0, 1]\n" +
                        "pronk gait: " + file + ": gait.lag_pair is 1.5, expected a value in [0, 1]\n");
 }
@@ -119,10 +134,28 @@ TEST(CliGait, MalformedPresetFilesExit1) {
       "duty_fore": 0.5, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
   r = pronk("gait --preset '" + file + "'");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_fore_s is a string (\"0.8\"), expected a number in > 0\n");
+  EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_fore_s is a string (\"0.8\"), expected a number in [0.05, 60]\n");
   r = pronk("gait --preset '" + (temp_dir() / "no_such_preset.json").string() + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no_such_preset.json: cannot be read: No such file or directory"), std::string::npos) << r.err;
+}
+
+// Found by hand before fuzzing (issue 14): a number beyond the double range aborted with
+// an uncaught library exception, and a cycle of 1e9 s next to one of 0.8 s hung.
+TEST(CliGait, HugeNumbersAreOneClearErrorWithinASecond) {
+  std::string file = write_file("overflow.json", R"({"schema": 1, "gait": {"cycle_fore_s": 1e999, "cycle_hind_s": 0.8,
+      "duty_fore": 0.5, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
+  Result r = pronk("gait --preset '" + file + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "pronk gait: " + file + ": the number 1e999 is beyond the range of a double at line 1, the value of "
+                   "\"cycle_fore_s\" (expected a finite number)\n");
+  file = write_file("huge_cycle.json", R"({"schema": 1, "gait": {"cycle_fore_s": 1e9, "cycle_hind_s": 0.8,
+      "duty_fore": 0.5, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
+  const auto t0 = std::chrono::steady_clock::now();
+  r = pronk("gait --preset '" + file + "'");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("gait.cycle_fore_s is 1000000000, expected a value in [0.05, 60]"), std::string::npos) << r.err;
 }
 
 TEST(CliGait, UsageErrorsExit2) {

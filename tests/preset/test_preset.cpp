@@ -1,6 +1,8 @@
 // Preset files: lossless round trip, atomic save, and one clear field-level message for
 // each kind of bad file.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <unistd.h>
 
 #include <filesystem>
@@ -36,11 +38,23 @@ std::string with_gait(const std::string& rest = "") {
   return std::string(R"({"schema": 1, )") + kGait + (rest.empty() ? "" : ", " + rest) + "}";
 }
 
-std::filesystem::path temp_dir() {
+std::filesystem::path temp_dir_path() {
   // One folder per test process (CTest runs tests in parallel).
-  auto dir = std::filesystem::path(PRONK_BINARY_DIR) / ("test_preset_tmp_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
+  return std::filesystem::path(PRONK_BINARY_DIR) / ("test_preset_tmp_" + std::to_string(::getpid()));
+}
+
+std::filesystem::path temp_dir() {
+  static const bool made = [] {
+    std::filesystem::create_directories(temp_dir_path());
+    // Removed when the test program ends, so runs do not pile folders up in the build.
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(temp_dir_path(), ec);
+    });
+    return true;
+  }();
+  (void)made;
+  return temp_dir_path();
 }
 
 }  // namespace
@@ -127,7 +141,7 @@ TEST(Preset, WrongTypes) {
   auto e = errors_of(R"({"schema": 1, "gait": {"cycle_fore_s": "fast", "cycle_hind_s": 0.8, "duty_fore": 0.5,
                      "duty_hind": true, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": null}})");
   EXPECT_EQ(e, (std::vector<std::string>{
-                   "gait.cycle_fore_s is a string (\"fast\"), expected a number in > 0",
+                   "gait.cycle_fore_s is a string (\"fast\"), expected a number in [0.05, 60]",
                    "gait.duty_hind is true, expected a number in (0, 1]",
                    "gait.lag_hind is null, expected a number in [0, 1]",
                }));
@@ -147,7 +161,7 @@ TEST(Preset, OutOfRangeFieldsAreAllReported) {
                      "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 1.0, "lag_hind": 0.5},
                      "motion": {"swing_apex_m": 0.5, "com_weight_min": 0}})");
   EXPECT_EQ(e, (std::vector<std::string>{
-                   "gait.cycle_hind_s is 0, expected a value > 0",
+                   "gait.cycle_hind_s is 0, expected a value in [0.05, 60]",
                    "gait.duty_fore is 1.2, expected a value in (0, 1]",
                    "motion.swing_apex_m is 0.5, expected a value in [0, 0.3]",
                    "motion.com_weight_min is 0, expected a value in (0, 1]",
