@@ -11,6 +11,7 @@ function(pronk_add_test name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}"
                                              PRONK_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(T_UNIT)

@@ -2,6 +2,8 @@
 // errors with exit status 1 for bad presets (2 for usage).
 #include <gtest/gtest.h>
 
+#include "process_temp_dir.h"
+
 #include <chrono>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -24,23 +26,8 @@ struct Result {
 
 // One folder per test process: CTest runs these tests in parallel (-j), and a shared
 // stdout.txt would mix their outputs.
-std::filesystem::path temp_dir_path() {
-  return std::filesystem::path(PRONK_BINARY_DIR) / ("test_cli_gait_tmp_" + std::to_string(::getpid()));
-}
-
-std::filesystem::path temp_dir() {
-  static const bool made = [] {
-    std::filesystem::create_directories(temp_dir_path());
-    // Removed when the test program ends, so runs do not pile folders up in the build.
-    std::atexit([] {
-      std::error_code ec;
-      std::filesystem::remove_all(temp_dir_path(), ec);
-    });
-    return true;
-  }();
-  (void)made;
-  return temp_dir_path();
-}
+constexpr char kTempStem[] = "test_cli_gait_tmp";
+std::filesystem::path temp_dir() { return pronk::test::process_temp_dir<kTempStem>(); }
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -49,7 +36,7 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-Result pronk(const std::string& args) {
+Result run_cli(const std::string& args) {
   const auto out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
   const std::string cmd = std::string("'") + PRONK_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int raw = std::system(cmd.c_str());
@@ -75,7 +62,7 @@ std::set<std::string> keys(const nlohmann::json& j) {
 }  // namespace
 
 TEST(CliGait, JsonHasExactlyTheDesignKeys) {
-  const Result r = pronk("gait --pattern trot --json");
+  const Result r = run_cli("gait --pattern trot --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(keys(j), (std::set<std::string>{"class", "symmetrical", "flight_fraction", "aps", "legs"}));
@@ -92,24 +79,24 @@ TEST(CliGait, JsonHasExactlyTheDesignKeys) {
 }
 
 TEST(CliGait, BuiltinPatternsAndWrappedBars) {
-  Result r = pronk("gait --pattern flying_trot --json");
+  Result r = run_cli("gait --pattern flying_trot --json");
   ASSERT_EQ(r.status, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["class"], "trot");
   EXPECT_NEAR(j["flight_fraction"].get<double>(), 0.4, 1e-12);
-  r = pronk("gait --pattern static_walk_lateral --json");
+  r = run_cli("gait --pattern static_walk_lateral --json");
   ASSERT_EQ(r.status, 0) << r.err;
   j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["class"], "static_walk_lateral");
   EXPECT_EQ(j["legs"]["RH"]["stance"].size(), 2u);   // wraps past the cycle end
-  r = pronk("gait --pattern rotary_gallop");
+  r = run_cli("gait --pattern rotary_gallop");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("gait       rotary gallop, asymmetrical"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  LF  ###"), std::string::npos) << r.out;
 }
 
 TEST(CliGait, ShippedPreset) {
-  const Result r = pronk("gait --preset '" + std::string(PRONK_SOURCE_DIR) + "/presets/trot.json' --json");
+  const Result r = run_cli("gait --preset '" + std::string(PRONK_SOURCE_DIR) + "/presets/trot.json' --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["class"], "trot");
 }
@@ -117,7 +104,7 @@ TEST(CliGait, ShippedPreset) {
 TEST(CliGait, InvalidApsValuesNameEachFieldAndExit1) {
   const std::string file = write_file("bad_aps.json", R"({"schema": 1, "gait": {"cycle_fore_s": 0.8,
       "cycle_hind_s": -1, "duty_fore": 1.2, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 1.5, "lag_hind": 0.5}})");
-  const Result r = pronk("gait --preset '" + file + "'");
+  const Result r = run_cli("gait --preset '" + file + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_hind_s is -1, expected a value in [0.05, 60]\n" +
@@ -127,15 +114,15 @@ TEST(CliGait, InvalidApsValuesNameEachFieldAndExit1) {
 
 TEST(CliGait, MalformedPresetFilesExit1) {
   std::string file = write_file("syntax.json", "{\"schema\": 1, \"gait\": {\"duty_fore\": }");
-  Result r = pronk("gait --preset '" + file + "' --json");
+  Result r = run_cli("gait --preset '" + file + "' --json");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err.rfind("pronk gait: " + file + ": not valid JSON: parse error at line 1, column ", 0), 0u) << r.err;
   file = write_file("wrong_type.json", R"({"schema": 1, "gait": {"cycle_fore_s": "0.8", "cycle_hind_s": 0.8,
       "duty_fore": 0.5, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
-  r = pronk("gait --preset '" + file + "'");
+  r = run_cli("gait --preset '" + file + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "pronk gait: " + file + ": gait.cycle_fore_s is a string (\"0.8\"), expected a number in [0.05, 60]\n");
-  r = pronk("gait --preset '" + (temp_dir() / "no_such_preset.json").string() + "'");
+  r = run_cli("gait --preset '" + (temp_dir() / "no_such_preset.json").string() + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no_such_preset.json: cannot be read: No such file or directory"), std::string::npos) << r.err;
 }
@@ -145,21 +132,21 @@ TEST(CliGait, MalformedPresetFilesExit1) {
 TEST(CliGait, HugeNumbersAreOneClearErrorWithinASecond) {
   std::string file = write_file("overflow.json", R"({"schema": 1, "gait": {"cycle_fore_s": 1e999, "cycle_hind_s": 0.8,
       "duty_fore": 0.5, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
-  Result r = pronk("gait --preset '" + file + "'");
+  Result r = run_cli("gait --preset '" + file + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "pronk gait: " + file + ": the number 1e999 is beyond the range of a double at line 1, the value of "
                    "\"cycle_fore_s\" (expected a finite number)\n");
   file = write_file("huge_cycle.json", R"({"schema": 1, "gait": {"cycle_fore_s": 1e9, "cycle_hind_s": 0.8,
       "duty_fore": 0.5, "duty_hind": 0.5, "lag_fore": 0.5, "lag_pair": 0.5, "lag_hind": 0.5}})");
   const auto t0 = std::chrono::steady_clock::now();
-  r = pronk("gait --preset '" + file + "'");
+  r = run_cli("gait --preset '" + file + "'");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("gait.cycle_fore_s is 1000000000, expected a value in [0.05, 60]"), std::string::npos) << r.err;
 }
 
 TEST(CliGait, UsageErrorsExit2) {
-  EXPECT_EQ(pronk("gait").status, 2);
-  EXPECT_EQ(pronk("gait --pattern canter").status, 2);
-  EXPECT_EQ(pronk("gait --pattern trot --preset x.json").status, 2);
+  EXPECT_EQ(run_cli("gait").status, 2);
+  EXPECT_EQ(run_cli("gait --pattern canter").status, 2);
+  EXPECT_EQ(run_cli("gait --pattern trot --preset x.json").status, 2);
 }

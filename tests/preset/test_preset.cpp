@@ -2,6 +2,8 @@
 // each kind of bad file.
 #include <gtest/gtest.h>
 
+#include "process_temp_dir.h"
+
 #include <cstdlib>
 #include <unistd.h>
 
@@ -38,24 +40,8 @@ std::string with_gait(const std::string& rest = "") {
   return std::string(R"({"schema": 1, )") + kGait + (rest.empty() ? "" : ", " + rest) + "}";
 }
 
-std::filesystem::path temp_dir_path() {
-  // One folder per test process (CTest runs tests in parallel).
-  return std::filesystem::path(PRONK_BINARY_DIR) / ("test_preset_tmp_" + std::to_string(::getpid()));
-}
-
-std::filesystem::path temp_dir() {
-  static const bool made = [] {
-    std::filesystem::create_directories(temp_dir_path());
-    // Removed when the test program ends, so runs do not pile folders up in the build.
-    std::atexit([] {
-      std::error_code ec;
-      std::filesystem::remove_all(temp_dir_path(), ec);
-    });
-    return true;
-  }();
-  (void)made;
-  return temp_dir_path();
-}
+constexpr char kTempStem[] = "test_preset_tmp";
+std::filesystem::path temp_dir() { return pronk::test::process_temp_dir<kTempStem>(); }
 
 }  // namespace
 
