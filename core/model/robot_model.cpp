@@ -145,6 +145,19 @@ RobotModel RobotModel::with_limits(double range_margin_rad, double effort_limit_
   return m;
 }
 
+RobotModel RobotModel::with_joint_limits(const JointVector& lower, const JointVector& upper,
+                                         const JointVector& effort, const JointVector& velocity) const {
+  RobotModel m = *this;
+  for (int i = 0; i < kNumJoints; ++i) {
+    JointInfo& j = m.legs_[i / kJointsPerLeg].joints[i % kJointsPerLeg];
+    j.lower_rad = lower[i];
+    j.upper_rad = upper[i];
+    j.effort_nm = effort[i];
+    j.velocity_radps = velocity[i];
+  }
+  return m;
+}
+
 RobotModel RobotModel::with_payload(double mass_kg, const Vec3& offset_in_base) const {
   RobotModel m = *this;
   if (!(mass_kg > 0)) return m;

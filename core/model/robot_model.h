@@ -123,6 +123,11 @@ class RobotModel {
   // A copy carrying a point mass fixed to the trunk at `offset_in_base` (base frame): a
   // payload the controller does not know about. Base mass, CoM and inertia change.
   RobotModel with_payload(double mass_kg, const Vec3& offset_in_base) const;
+  // A copy with exactly these joint limits (joint(i) order): how a process of a roll-out
+  // farm rebuilds, from its own copy of the shipped model, the model a batch runs on
+  // (a curriculum stage's with_limits()) without repeating how it was derived.
+  RobotModel with_joint_limits(const JointVector& lower, const JointVector& upper, const JointVector& effort,
+                               const JointVector& velocity) const;
 
   JointVector lower_limits() const;
   JointVector upper_limits() const;

@@ -1,10 +1,12 @@
 #pragma once
-// Evaluator: the roll-outs of one generation in parallel (oneTBB), each in its own World.
-// Results are stored by candidate index and each roll-out is a pure function of its
-// setup, so they are identical for 1 or N threads.
+// Evaluator: the roll-outs of one generation in parallel (oneTBB), each in its own World,
+// or on a rollout::BatchRunner (the ranks of an MPI job, parallel/farm.h). Results are
+// stored by candidate index and each roll-out is a pure function of its setup, so they
+// are identical for 1 or N threads and 1 or N processes.
 #include <vector>
 
 #include "model/robot_model.h"
+#include "rollout/batch.h"
 #include "rollout/metrics.h"
 #include "rollout/stress.h"
 
@@ -12,8 +14,9 @@ namespace pronk::optimize {
 
 class Evaluator {
  public:
-  // threads <= 0: as many as the machine has.
-  explicit Evaluator(int threads);
+  // threads <= 0: as many as the machine has. `runner`, if given, runs every batch
+  // instead (it must outlive the Evaluator); `threads` is then unused.
+  explicit Evaluator(int threads, rollout::BatchRunner* runner = nullptr);
   int threads() const { return threads_; }
 
   // One roll-out of `seconds` per setup. A setup the controller rejects (a cross-field
@@ -28,7 +31,10 @@ class Evaluator {
                                                      double seconds) const;
 
  private:
+  std::vector<rollout::RolloutMetrics> run_batch(const rollout::RolloutBatch& batch) const;
+
   int threads_;
+  rollout::BatchRunner* runner_;
 };
 
 }  // namespace pronk::optimize

@@ -27,8 +27,9 @@ ParamSpace make_space(const rollout::Setup& start, const OptimizationSettings& s
 }  // namespace
 
 GaitOptimizer::GaitOptimizer(const model::RobotModel& model, const rollout::Setup& start,
-                             const OptimizationSettings& settings, int threads)
-    : model_(model), start_(start), settings_(settings), space_(make_space(start, settings)), evaluator_(threads) {
+                             const OptimizationSettings& settings, int threads, rollout::BatchRunner* runner)
+    : model_(model), start_(start), settings_(settings), space_(make_space(start, settings)),
+      evaluator_(threads, runner) {
   CmaesOptions o;
   o.population = settings.population;
   o.seed = static_cast<std::uint64_t>(settings.seed);

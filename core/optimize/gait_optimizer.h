@@ -51,8 +51,10 @@ struct GenerationReport {
 class GaitOptimizer {
  public:
   // Throws ParamSpaceError / CmaesError for a bad free parameter, bound or tie.
+  // `runner`, if given, runs the roll-outs instead of this process's `threads` (the
+  // ranks of an MPI job); it must outlive the optimizer. Results are the same.
   GaitOptimizer(const model::RobotModel& model, const rollout::Setup& start, const OptimizationSettings& settings,
-                int threads);
+                int threads, rollout::BatchRunner* runner = nullptr);
 
   // Evaluates the start setup once (not counted in the budget), for comparison.
   const CostBreakdown& start_cost();
@@ -64,6 +66,8 @@ class GaitOptimizer {
   const OptimizationSettings& settings() const { return settings_; }
   const std::vector<RolloutRecord>& history() const { return history_; }
   const GenerationReport& last_report() const { return report_; }
+  // Roll-outs counted so far, also right after restore().
+  int evaluations() const { return static_cast<int>(cmaes_->evaluations()); }
   int stage() const { return stage_; }
   // The best parameters so far (of the current curriculum stage) as a full setup.
   rollout::Setup best_setup() const;

@@ -9,6 +9,7 @@ add_library(pronk_rollout STATIC
   metrics.cpp
   robot_limits.cpp
   scenario.cpp
+  batch.cpp
   stress.cpp
   trace.cpp
 )

@@ -1,15 +1,8 @@
 #include "rollout/stress.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace pronk::rollout {
 namespace {
@@ -70,36 +63,7 @@ std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o) {
 std::vector<ScenarioResult> run_scenarios(const model::RobotModel& model, const std::vector<Setup>& setups,
                                           const std::vector<Scenario>& scenarios, double seconds, int threads,
                                           const RunControl& control) {
-  const std::size_t k = scenarios.size(), n = setups.size() * k;
-  std::vector<ScenarioResult> results(n);
-  std::mutex mutex;  // one progress call at a time, so `done` arrives in order
-  std::size_t done = 0;
-  bool skipped = false;
-  const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::task_arena arena(workers);
-  arena.execute([&] {
-    // One roll-out per task: they take 0.1-1 s each, far more than scheduling costs.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i) {
-        if (control.stop.stop_requested()) {
-          std::lock_guard lock(mutex);
-          skipped = true;
-          continue;
-        }
-        try {
-          results[i] = run_scenario(model, setups[i / k], scenarios[i % k], seconds);
-        } catch (const std::invalid_argument& e) {
-          results[i].metrics = rejected_setup_metrics(e.what());
-        }
-        std::lock_guard lock(mutex);
-        ++done;
-        if (control.progress) control.progress(done, n);
-      }
-    });
-  });
-  // A skipped roll-out has no result: a partial vector would read as survivals.
-  if (skipped) throw Cancelled();
-  return results;
+  return run_batch_locally({&model, &setups, &scenarios, seconds}, threads, control);
 }
 
 int StressReport::survived() const {
@@ -111,7 +75,9 @@ int StressReport::survived() const {
 StressReport run_stress(const model::RobotModel& model, const Setup& setup, const StressOptions& o,
                         const RunControl& control) {
   const auto scenarios = stress_suite(setup, o);
-  const auto results = run_scenarios(model, {setup}, scenarios, o.seconds, o.threads, control);
+  const std::vector<Setup> setups{setup};
+  const RolloutBatch batch{&model, &setups, &scenarios, o.seconds};
+  const auto results = o.runner ? o.runner->run(batch, control) : run_batch_locally(batch, o.threads, control);
   StressReport r;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const auto& m = results[i].metrics;

@@ -16,12 +16,10 @@
 // Scenarios run in parallel; results are stored by index, so they do not depend on the
 // number of threads.
 #include <cstddef>
-#include <functional>
-#include <stdexcept>
-#include <stop_token>
 #include <string>
 #include <vector>
 
+#include "rollout/batch.h"
 #include "rollout/scenario.h"
 
 namespace pronk::rollout {
@@ -33,6 +31,9 @@ struct StressOptions {
   // Names of the scenarios to run (empty: all); an unknown name throws
   // std::invalid_argument listing the suite's names.
   std::vector<std::string> only;
+  // Where the roll-outs run: null, this process's `threads`; else that runner (the ranks
+  // of an MPI job), with the same results.
+  BatchRunner* runner = nullptr;
 };
 
 // The suite's scenarios, in order, after StressOptions::only.
@@ -54,21 +55,6 @@ struct StressReport {
   std::vector<StressEntry> entries;
   double score = 0.0;       // survived / total
   int survived() const;
-};
-
-// What a caller running the suite in the background (the GUI's Stress button) may watch
-// and stop it by. Neither changes the results or their order.
-struct RunControl {
-  // After each roll-out: how many are done of how many. Called on the worker threads, one
-  // call at a time, with `done` counting up.
-  std::function<void(std::size_t done, std::size_t total)> progress;
-  // Read before each roll-out starts: once stop is requested no further roll-out starts
-  // (the running ones finish) and the run throws Cancelled, unless all were done already.
-  std::stop_token stop;
-};
-
-struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("the run was cancelled") {}
 };
 
 StressReport run_stress(const model::RobotModel& model, const Setup& setup, const StressOptions& options,
