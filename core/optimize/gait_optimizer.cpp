@@ -44,9 +44,9 @@ GaitOptimizer::GaitOptimizer(const model::RobotModel& model, const rollout::Setu
   report_.budget = settings.evaluations;
 }
 
-rollout::Setup GaitOptimizer::stage_setup(const rollout::Setup& s, std::uint64_t evaluation) const {
+rollout::Setup GaitOptimizer::stage_setup(const rollout::Setup& s, std::uint64_t evaluation, int stage) const {
   rollout::Setup out = s;
-  const CurriculumStage st = settings_.curriculum.empty() ? CurriculumStage{} : settings_.curriculum[stage_];
+  const CurriculumStage st = settings_.curriculum.empty() ? CurriculumStage{} : settings_.curriculum[stage];
   if (st.noise_scale > 0) {
     rollout::SensorNoise n = rollout::SensorNoise::robot_like();
     n.visit([&](std::string_view name, double& v, const param::Range&) {
@@ -65,7 +65,9 @@ const model::RobotModel& GaitOptimizer::stage_model() { return *stage_models_[st
 
 const CostBreakdown& GaitOptimizer::start_cost() {
   if (!start_evaluated_) {
-    const auto m = evaluator_.run(*stage_models_[0], {stage_setup(start_, 0)}, settings_.rollout_seconds);
+    // Always the first stage's, as in a fresh run: a resumed run (in a later stage)
+    // reports the same start cost.
+    const auto m = evaluator_.run(*stage_models_[0], {stage_setup(start_, 0, 0)}, settings_.rollout_seconds);
     start_cost_ = rollout_cost(m[0], settings_.rollout_seconds, settings_.weights, settings_.targets);
     start_evaluated_ = true;
   }
@@ -85,7 +87,7 @@ GenerationReport GaitOptimizer::step() {
   std::vector<rollout::Setup> setups;
   setups.reserve(xs.size());
   const auto first_evaluation = static_cast<std::uint64_t>(cmaes_->evaluations()) + 1;
-  for (std::size_t i = 0; i < xs.size(); ++i) setups.push_back(stage_setup(space_.apply(xs[i], start_), first_evaluation + i));
+  for (std::size_t i = 0; i < xs.size(); ++i) setups.push_back(stage_setup(space_.apply(xs[i], start_), first_evaluation + i, stage_));
   std::vector<rollout::RolloutMetrics> metrics;
   std::vector<double> robust(xs.size(), 0.0);
   if (robust_enabled()) {

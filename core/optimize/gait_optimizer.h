@@ -80,7 +80,8 @@ class GaitOptimizer {
   void restore(const nlohmann::json& checkpoint);
 
  private:
-  rollout::Setup stage_setup(const rollout::Setup& s, std::uint64_t evaluation) const;
+  // `s` as curriculum stage `stage` rolls it out.
+  rollout::Setup stage_setup(const rollout::Setup& s, std::uint64_t evaluation, int stage) const;
   const model::RobotModel& stage_model();
   bool robust_enabled() const { return settings_.scenarios.rollouts >= 1; }
 

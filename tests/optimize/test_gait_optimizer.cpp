@@ -119,6 +119,23 @@ TEST(GaitOptimizer, CurriculumAdvancesWhenSolutionsSucceed) {
   EXPECT_EQ(g.stage(), 2);   // the last stage stays
 }
 
+// The start cost is the first stage's: a run resumed in a later stage (noisier sensors,
+// tighter limits) reports the same one as the run it continues.
+TEST(GaitOptimizer, AResumedRunInALaterStageReportsTheSameStartCost) {
+  OptimizationSettings o = four_gains();
+  o.evaluations = 16;
+  o.rollout_seconds = 1.0;
+  o.curriculum = {{0.0, 0.0, 30.0}, {1.0, 0.05, 20.0}};
+  GaitOptimizer first(starleth(), trot(), o, 2);
+  const double start = first.start_cost().total;
+  first.step();
+  ASSERT_EQ(first.stage(), 1);
+  GaitOptimizer resumed(starleth(), trot(), o, 2);
+  resumed.restore(first.save());
+  EXPECT_EQ(resumed.stage(), 1);
+  EXPECT_EQ(resumed.start_cost().total, start);
+}
+
 TEST(GaitOptimizer, BadSettingsAreErrorsNotCrashes) {
   OptimizationSettings o = four_gains();
   o.free.push_back({"gait.duty_fore", 0.2, 1.5});
