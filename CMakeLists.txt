@@ -30,6 +30,16 @@ find_package(GTest REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Roll-outs across the ranks of an MPI job (mpirun, srun): on when MPI is found, and a
+# build without it still runs everything in one process.
+if(NOT DEFINED PRONK_WITH_MPI OR PRONK_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+option(PRONK_WITH_MPI "Farm roll-outs out to the ranks of an MPI job (OpenMPI)" ${MPI_C_FOUND})
+if(PRONK_WITH_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "PRONK_WITH_MPI is on but no MPI was found: install libopenmpi-dev or pass -DPRONK_WITH_MPI=OFF")
+endif()
+message(STATUS "pronk: MPI roll-out farm ${PRONK_WITH_MPI}")
 
 # Where the robot model and presets live, for tests and for the installed-less binary.
 set(PRONK_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,3 +8,7 @@ foreach(module io random model gait motion control actuate estimate sim rollout 
     target_link_libraries(pronk_core INTERFACE pronk_${module})
   endif()
 endforeach()
+
+# Not part of pronk_core: only the programs that farm roll-outs out link it (the pronk
+# executable, its tests), and only pronk_mpi_job links MPI.
+add_subdirectory(parallel)

@@ -1,0 +1,271 @@
+#include "parallel/wire.h"
+
+#include <cstring>
+
+#include "motion/motion_params.h"
+
+namespace pronk::parallel {
+
+void WireWriter::f64(double v) {
+  char b[sizeof v];
+  std::memcpy(b, &v, sizeof v);
+  bytes_.append(b, sizeof v);
+}
+
+void WireWriter::u64(std::uint64_t v) {
+  char b[sizeof v];
+  std::memcpy(b, &v, sizeof v);
+  bytes_.append(b, sizeof v);
+}
+
+void WireWriter::text(std::string_view s) {
+  u64(s.size());
+  bytes_.append(s);
+}
+
+void WireWriter::f64s(const std::vector<double>& v) {
+  u64(v.size());
+  for (double x : v) f64(x);
+}
+
+std::string_view WireReader::take(std::size_t n) {
+  if (n > bytes_.size() - at_) throw WireError("a farm message ended early (damaged, or sent by another pronk build)");
+  const auto out = bytes_.substr(at_, n);
+  at_ += n;
+  return out;
+}
+
+double WireReader::f64() {
+  double v;
+  std::memcpy(&v, take(sizeof v).data(), sizeof v);
+  return v;
+}
+
+std::uint64_t WireReader::u64() {
+  std::uint64_t v;
+  std::memcpy(&v, take(sizeof v).data(), sizeof v);
+  return v;
+}
+
+std::string WireReader::text() {
+  const std::uint64_t n = u64();
+  return std::string(take(n));
+}
+
+std::vector<double> WireReader::f64s() {
+  const std::uint64_t n = u64();
+  if (n > (bytes_.size() - at_) / sizeof(double)) throw WireError("a farm message holds a damaged list of numbers");
+  std::vector<double> v(n);
+  for (auto& x : v) x = f64();
+  return v;
+}
+
+// A setup is its visit() scalars, the list the preset file and the optimizer share; only
+// the knot counts (which set how many scalars there are) go first.
+void write_setup(WireWriter& w, const rollout::Setup& s) {
+  w.u64(s.motion.hip_height_fore_knots.size());
+  w.u64(s.motion.hip_height_hind_knots.size());
+  std::vector<double> values;
+  s.visit([&](std::string_view, const auto& v, const param::Range&) { values.push_back(v); });
+  w.f64s(values);
+}
+
+rollout::Setup read_setup(WireReader& r) {
+  rollout::Setup s;
+  const std::uint64_t fore = r.u64(), hind = r.u64();
+  if (fore > motion::kMaxKnots || hind > motion::kMaxKnots) throw WireError("a farm message holds a damaged setup");
+  s.motion.hip_height_fore_knots.assign(fore, 0.0);
+  s.motion.hip_height_hind_knots.assign(hind, 0.0);
+  const std::vector<double> values = r.f64s();
+  std::size_t i = 0;
+  s.visit([&](std::string_view, auto& v, const param::Range&) {
+    if (i < values.size()) v = values[i];
+    ++i;
+  });
+  if (i != values.size())
+    throw WireError("a farm message's setup has " + std::to_string(values.size()) + " numbers, this build's " +
+                    std::to_string(i));
+  return s;
+}
+
+namespace {
+
+void write_vec3(WireWriter& w, const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k) w.f64(v[k]);
+}
+
+Eigen::Vector3d read_vec3(WireReader& r) {
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v[k] = r.f64();
+  return v;
+}
+
+void write_joints(WireWriter& w, const model::JointVector& v) {
+  for (int k = 0; k < model::kNumJoints; ++k) w.f64(v[k]);
+}
+
+model::JointVector read_joints(WireReader& r) {
+  model::JointVector v;
+  for (int k = 0; k < model::kNumJoints; ++k) v[k] = r.f64();
+  return v;
+}
+
+}  // namespace
+
+// Field by field: a field added to Scenario must be added here too (test_wire checks
+// every field of a scenario that sets them all).
+void write_scenario(WireWriter& w, const rollout::Scenario& s) {
+  w.text(s.name);
+  w.u64(s.pushes.size());
+  for (const auto& p : s.pushes) {
+    w.f64(p.start_gait_s);
+    w.f64(p.duration_s);
+    write_vec3(w, p.force_heading_n);
+  }
+  w.u64(static_cast<std::uint64_t>(s.terrain));
+  w.f64(s.terrain_height_m);
+  w.f64(s.plank_friction);
+  w.f64(s.plank_depth_m);
+  w.f64(s.place.ahead_m);
+  w.f64(s.place.path_share);
+  w.u64(s.ground_friction.has_value());
+  w.f64(s.ground_friction.value_or(0.0));
+  w.f64(s.payload_kg);
+  write_vec3(w, s.payload_offset_m);
+  w.u64(s.sensor_noise);
+  w.f64(s.noise_scale);
+  w.f64(s.noise_seed);
+  w.f64(s.extra_delay_s);
+}
+
+rollout::Scenario read_scenario(WireReader& r) {
+  rollout::Scenario s;
+  s.name = r.text();
+  const std::uint64_t pushes = r.u64();
+  if (pushes > 1000000) throw WireError("a farm message holds a damaged scenario");
+  for (std::uint64_t i = 0; i < pushes; ++i) {
+    rollout::Push p;
+    p.start_gait_s = r.f64();
+    p.duration_s = r.f64();
+    p.force_heading_n = read_vec3(r);
+    s.pushes.push_back(p);
+  }
+  const std::uint64_t terrain = r.u64();
+  if (terrain > static_cast<std::uint64_t>(rollout::TerrainKind::Plank)) throw WireError("a farm message holds an unknown terrain");
+  s.terrain = static_cast<rollout::TerrainKind>(terrain);
+  s.terrain_height_m = r.f64();
+  s.plank_friction = r.f64();
+  s.plank_depth_m = r.f64();
+  s.place.ahead_m = r.f64();
+  s.place.path_share = r.f64();
+  const bool has_friction = r.u64() != 0;
+  const double friction = r.f64();
+  if (has_friction) s.ground_friction = friction;
+  s.payload_kg = r.f64();
+  s.payload_offset_m = read_vec3(r);
+  s.sensor_noise = r.u64() != 0;
+  s.noise_scale = r.f64();
+  s.noise_seed = r.f64();
+  s.extra_delay_s = r.f64();
+  return s;
+}
+
+void write_result(WireWriter& w, const rollout::ScenarioResult& res) {
+  const rollout::RolloutMetrics& m = res.metrics;
+  w.u64(m.fell);
+  w.f64(m.fall_time_s);
+  w.text(m.fall_reason);
+  w.f64(m.seconds);
+  w.f64(m.mean_speed_mps);
+  w.f64(m.command_speed_mps);
+  w.f64(m.speed_tracking_error);
+  w.f64(m.body_height_m[0]);
+  w.f64(m.body_height_m[1]);
+  w.f64(m.flight_fraction);
+  w.f64(m.mean_stride_s);
+  const rollout::EffortIntegrals& e = m.effort;
+  for (double v : {e.torque_squared, e.positive_work_j, e.torque_rate, e.joint_speed_excess, e.power_excess,
+                   e.clamped_time_s, e.joint_limit_time_s})
+    w.f64(v);
+  w.f64s(m.foot_apex_per_swing_m);
+  w.f64s(m.body_apex_per_stride_m);
+  for (const auto& leg : m.legs) {
+    w.f64(leg.duty_factor);
+    w.f64(leg.touchdown_lag);
+    w.f64(leg.planned_duty_factor);
+    w.f64(leg.planned_touchdown_lag);
+    w.f64s(leg.touchdowns_s);
+  }
+  w.u64(res.obstacle_reached);
+}
+
+rollout::ScenarioResult read_result(WireReader& r) {
+  rollout::ScenarioResult res;
+  rollout::RolloutMetrics& m = res.metrics;
+  m.fell = r.u64() != 0;
+  m.fall_time_s = r.f64();
+  m.fall_reason = r.text();
+  m.seconds = r.f64();
+  m.mean_speed_mps = r.f64();
+  m.command_speed_mps = r.f64();
+  m.speed_tracking_error = r.f64();
+  m.body_height_m[0] = r.f64();
+  m.body_height_m[1] = r.f64();
+  m.flight_fraction = r.f64();
+  m.mean_stride_s = r.f64();
+  rollout::EffortIntegrals& e = m.effort;
+  for (double* v : {&e.torque_squared, &e.positive_work_j, &e.torque_rate, &e.joint_speed_excess, &e.power_excess,
+                    &e.clamped_time_s, &e.joint_limit_time_s})
+    *v = r.f64();
+  m.foot_apex_per_swing_m = r.f64s();
+  m.body_apex_per_stride_m = r.f64s();
+  for (auto& leg : m.legs) {
+    leg.duty_factor = r.f64();
+    leg.touchdown_lag = r.f64();
+    leg.planned_duty_factor = r.f64();
+    leg.planned_touchdown_lag = r.f64();
+    leg.touchdowns_s = r.f64s();
+  }
+  res.obstacle_reached = r.u64() != 0;
+  return res;
+}
+
+void write_batch(WireWriter& w, const rollout::RolloutBatch& b) {
+  const model::RobotModel& m = *b.model;
+  write_joints(w, m.lower_limits());
+  write_joints(w, m.upper_limits());
+  write_joints(w, m.effort_limits());
+  write_joints(w, m.velocity_limits());
+  // Lets the worker check that only the limits differ from its own model file (a
+  // payload, say, would not travel).
+  w.f64(m.total_mass());
+  w.u64(b.setups->size());
+  for (const auto& s : *b.setups) write_setup(w, s);
+  w.u64(b.scenarios != nullptr);
+  if (b.scenarios) {
+    w.u64(b.scenarios->size());
+    for (const auto& s : *b.scenarios) write_scenario(w, s);
+  }
+  w.f64(b.seconds);
+}
+
+ReceivedBatch read_batch(WireReader& r, const model::RobotModel& shipped) {
+  const auto lower = read_joints(r), upper = read_joints(r), effort = read_joints(r), velocity = read_joints(r);
+  ReceivedBatch b(shipped.with_joint_limits(lower, upper, effort, velocity));
+  if (r.f64() != b.model.total_mass())
+    throw WireError("a batch's robot model differs from this rank's beyond its joint limits (a payload?); "
+                    "the farm runs the shipped model only");
+  const std::uint64_t setups = r.u64();
+  for (std::uint64_t i = 0; i < setups && !r.at_end(); ++i) b.setups.push_back(read_setup(r));
+  if (b.setups.size() != setups) throw WireError("a farm message ended early");
+  if (r.u64() != 0) {
+    const std::uint64_t k = r.u64();
+    b.scenarios.emplace();
+    for (std::uint64_t i = 0; i < k && !r.at_end(); ++i) b.scenarios->push_back(read_scenario(r));
+    if (b.scenarios->size() != k) throw WireError("a farm message ended early");
+  }
+  b.seconds = r.f64();
+  return b;
+}
+
+}  // namespace pronk::parallel

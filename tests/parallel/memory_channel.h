@@ -1,0 +1,70 @@
+#pragma once
+// Ranks as threads of one test process: a Channel per rank over shared in-memory queues,
+// in order per sender as MPI keeps them. cut() makes a rank vanish as a killed process
+// would: it neither sends nor receives from then on.
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "parallel/channel.h"
+
+namespace pronk::test {
+
+class MemoryNetwork {
+ public:
+  explicit MemoryNetwork(int ranks) : inbox_(ranks), cut_(ranks, false), sent_(ranks, 0), cut_after_(ranks, 0) {}
+  int size() const { return static_cast<int>(inbox_.size()); }
+
+  void send(int from, int to, std::string bytes) {
+    std::lock_guard lock(mutex_);
+    if (cut_[from] || cut_[to]) return;
+    ++sent_[from];
+    if (cut_after_[from] > 0 && sent_[from] >= cut_after_[from]) cut_[from] = true;
+    inbox_[to].push_back({from, std::move(bytes)});
+  }
+  std::optional<parallel::Message> poll(int rank) {
+    std::lock_guard lock(mutex_);
+    if (cut_[rank] || inbox_[rank].empty()) return std::nullopt;
+    parallel::Message m = std::move(inbox_[rank].front());
+    inbox_[rank].pop_front();
+    return m;
+  }
+  int sent(int rank) {
+    std::lock_guard lock(mutex_);
+    return sent_[rank];
+  }
+  void cut(int rank) {
+    std::lock_guard lock(mutex_);
+    cut_[rank] = true;
+  }
+  // The rank vanishes once it has sent `messages` messages in all.
+  void cut_after(int rank, int messages) {
+    std::lock_guard lock(mutex_);
+    cut_after_[rank] = messages;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::deque<parallel::Message>> inbox_;
+  std::vector<bool> cut_;
+  std::vector<int> sent_;
+  std::vector<int> cut_after_;
+};
+
+class MemoryChannel final : public parallel::Channel {
+ public:
+  MemoryChannel(MemoryNetwork& net, int rank) : net_(net), rank_(rank) {}
+  int rank() const override { return rank_; }
+  int size() const override { return net_.size(); }
+  void send(int to, std::string bytes) override { net_.send(rank_, to, std::move(bytes)); }
+  std::optional<parallel::Message> poll() override { return net_.poll(rank_); }
+
+ private:
+  MemoryNetwork& net_;
+  int rank_;
+};
+
+}  // namespace pronk::test
