@@ -13,9 +13,10 @@ add_executable(pronk
   cli_render.cpp
   render_source.cpp
   cli_gui.cpp
+  farm.cpp
 )
 target_include_directories(pronk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pronk PRIVATE pronk_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pronk PRIVATE pronk_core pronk_mpi_job CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(pronk PRIVATE pronk_render)
 add_subdirectory(gui)
 target_link_libraries(pronk PRIVATE pronk_gui)

@@ -8,15 +8,19 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
+#include <unistd.h>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "farm.h"
 #include "io/atomic_file.h"
 #include "optimize/gait_optimizer.h"
 #include "preset/preset.h"
@@ -26,6 +30,30 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_sigint(int) { g_stop = true; }
+
+// Rank 0 of an MPI job: OpenMPI's mpirun (without --enable-recovery) ends every rank with
+// SIGTERM, and SIGKILL a second later, when one rank dies; Slurm does so at the time
+// limit. The last finished generation's checkpoint is on disk already, so all that is
+// left is to say so; the message is made beforehand, as a handler may only write().
+char g_sigterm_message[1024];
+extern "C" void on_sigterm(int) {
+  const ssize_t ignored = ::write(STDERR_FILENO, g_sigterm_message, std::strlen(g_sigterm_message));
+  (void)ignored;
+  ::_exit(1);
+}
+
+// A signal handler for as long as it is in scope.
+class ScopedSignal {
+ public:
+  ScopedSignal(int signal, void (*handler)(int)) : signal_(signal), previous_(std::signal(signal, handler)) {}
+  ~ScopedSignal() { std::signal(signal_, previous_); }
+  ScopedSignal(const ScopedSignal&) = delete;
+  ScopedSignal& operator=(const ScopedSignal&) = delete;
+
+ private:
+  int signal_;
+  void (*previous_)(int);
+};
 
 struct OptimizeOptions {
   std::string preset;
@@ -91,8 +119,11 @@ bool parse_free(const std::string& arg, const optimize::ParamSpace& space, optim
 // The history CSV: one row per roll-out with every cost term and free parameter.
 class HistoryWriter {
  public:
+  // Appending (a resumed run), rows past the checkpoint's `evaluations` go first: a run
+  // ended between writing a generation's rows and its checkpoint would repeat them.
   HistoryWriter(const std::string& path, const optimize::GaitOptimizer& opt, bool append) : path_(path) {
     if (path.empty()) return;
+    if (append) keep_rows_up_to(opt.evaluations());
     file_.open(path, append ? std::ios::app : std::ios::trunc);
     if (!file_) throw io::IoError(path + " cannot be written");
     if (!append) {
@@ -125,11 +156,38 @@ class HistoryWriter {
   }
 
  private:
+  void keep_rows_up_to(int evaluations) {
+    std::ifstream in(path_);
+    if (!in) return;
+    std::string kept, line;
+    bool dropped = false;
+    for (bool header = true; std::getline(in, line); header = false) {
+      // A row without its newline was cut short; a row's first field is its evaluation.
+      const bool whole = !in.eof();
+      if (header || (whole && std::atoi(line.c_str()) <= evaluations && std::atoi(line.c_str()) > 0))
+        kept += line + "\n";
+      else
+        dropped = true;
+    }
+    in.close();
+    if (dropped) io::write_file_atomically(path_, kept);
+  }
+
   std::string path_;
   std::ofstream file_;
 };
 
 int run_optimize(const OptimizeOptions& opt) {
+  if (is_worker_rank()) return serve_farm("optimize", opt.preset, opt.threads);
+  // Rank 0 of an MPI job: the handshake comes first, so that every later way out (a bad
+  // preset, say) tells the workers to stop as the farm goes.
+  std::unique_ptr<parallel::Coordinator> farm;
+  try {
+    farm = start_farm("optimize", opt.preset, opt.threads);
+  } catch (const parallel::FarmError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
   preset::Preset start;
   try {
     start = preset::load(opt.preset);
@@ -179,7 +237,7 @@ int run_optimize(const OptimizeOptions& opt) {
   const model::RobotModel robot = model::RobotModel::load_default();
   std::unique_ptr<optimize::GaitOptimizer> optimizer;
   try {
-    optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads);
+    optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads, farm.get());
     if (!opt.resume.empty()) {
       std::ifstream in(opt.resume);
       if (!in) {
@@ -197,23 +255,57 @@ int run_optimize(const OptimizeOptions& opt) {
   }
 
   const auto& names = optimizer->space().free_names();
-  const double start_cost = optimizer->start_cost().total;
+  // Where a run stopped by a fault continues from: the checkpoint of its last finished
+  // generation (none yet: the one it resumed from, if any).
+  std::string resumable = opt.resume;
+  auto on_fault = [&](const parallel::FarmError& e) {
+    std::fprintf(stderr, "pronk optimize: %s; the run stops after %d roll-outs\n", e.what(), optimizer->evaluations());
+    if (resumable.empty())
+      std::fprintf(stderr, "pronk optimize: no generation finished, so there is no checkpoint: start the run again\n");
+    else
+      std::fprintf(stderr, "pronk optimize: %s holds the last finished generation: continue with --resume %s\n",
+                   resumable.c_str(), resumable.c_str());
+    return 1;
+  };
   if (!opt.quiet) {
-    std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %d threads, seed %.0f\n", names.size(),
-                opt.preset.c_str(), optimizer->settings().evaluations, settings.rollout_seconds,
-                optimize::Evaluator(opt.threads).threads(), settings.seed);
-    std::printf("start cost %.5g\n", start_cost);
+    const std::string workers = farm ? farm->describe() : std::to_string(optimize::Evaluator(opt.threads).threads()) + " threads";
+    std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %s, seed %.0f\n", names.size(),
+                opt.preset.c_str(), optimizer->settings().evaluations, settings.rollout_seconds, workers.c_str(),
+                settings.seed);
+    std::fflush(stdout);
   }
+  double start_cost = 0;
+  try {
+    start_cost = optimizer->start_cost().total;
+  } catch (const parallel::FarmError& e) {
+    return on_fault(e);
+  }
+  if (!opt.quiet) std::printf("start cost %.5g\n", start_cost);
   HistoryWriter history(opt.history, *optimizer, !opt.resume.empty());
 
   g_stop = false;
-  auto previous = std::signal(SIGINT, on_sigint);
+  std::optional<ScopedSignal> sigint, sigterm;
+  sigint.emplace(SIGINT, on_sigint);
+  if (farm && farm->ranks() > 1) {
+    std::snprintf(g_sigterm_message, sizeof g_sigterm_message,
+                  "pronk optimize: stopped by SIGTERM (mpirun sends it to every rank when one dies, unless run with "
+                  "--enable-recovery); %s holds the last finished generation: continue with --resume %s\n",
+                  checkpoint.c_str(), checkpoint.c_str());
+    sigterm.emplace(SIGTERM, on_sigterm);
+  }
   std::size_t written = 0;
   while (!optimizer->finished() && !g_stop) {
-    const auto r = optimizer->step();
+    optimize::GenerationReport r;
+    try {
+      r = optimizer->step();
+    } catch (const parallel::FarmError& e) {
+      sigterm.reset();
+      return on_fault(e);
+    }
     history.write(optimizer->history(), written);
     written = optimizer->history().size();
     io::write_file_atomically(checkpoint, optimizer->save().dump());
+    resumable = checkpoint;
     if (!opt.quiet) {
       std::printf("gen %4d  evals %5d/%d  best %10.5g  median %10.5g  ok %3.0f%%  sigma %.3g  %.1f evals/s  ETA %s",
                   r.generation, r.evaluations, r.budget, r.best_cost, r.median_cost, 100 * r.success_fraction, r.sigma,
@@ -223,7 +315,8 @@ int run_optimize(const OptimizeOptions& opt) {
       std::fflush(stdout);
     }
   }
-  std::signal(SIGINT, previous);
+  sigint.reset();
+  sigterm.reset();
 
   preset::Preset best = start;
   best.set_setup(optimizer->best_setup());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "farm.h"
 #include "preset/preset.h"
 #include "io/atomic_file.h"
 #include "rollout/stress.h"
@@ -51,8 +52,10 @@ nlohmann::ordered_json report_json(const std::string& preset, const rollout::Str
   return j;
 }
 
-void print_table(const std::string& preset, const rollout::StressReport& r, double seconds) {
-  std::printf("preset   %s, %zu scenarios of %.1f s of gait\n\n", preset.c_str(), r.entries.size(), seconds);
+// `workers` ("3 ranks x 2 threads") only in an MPI job.
+void print_table(const std::string& preset, const rollout::StressReport& r, double seconds, const std::string& workers) {
+  std::printf("preset   %s, %zu scenarios of %.1f s of gait%s\n\n", preset.c_str(), r.entries.size(), seconds,
+              workers.empty() ? "" : (" on " + workers).c_str());
   std::printf("%-20s %-9s %9s %10s %10s %9s  %s\n", "scenario", "result", "fell at", "speed", "command", "min z",
               "reason");
   for (const auto& e : r.entries) {
@@ -83,6 +86,14 @@ int write_trace_of_scenario(const model::RobotModel& robot, const preset::Preset
 }
 
 int run_stress_cli(const StressCliOptions& o) {
+  if (is_worker_rank()) return serve_farm("stress", o.preset, o.threads);
+  std::unique_ptr<parallel::Coordinator> farm;   // rank 0 of an MPI job; see cli_optimize.cpp
+  try {
+    farm = start_farm("stress", o.preset, o.threads);
+  } catch (const parallel::FarmError& e) {
+    std::fprintf(stderr, "pronk stress: %s\n", e.what());
+    return 1;
+  }
   preset::Preset p;
   try {
     p = preset::load(o.preset);
@@ -99,7 +110,7 @@ int run_stress_cli(const StressCliOptions& o) {
     return 1;
   }
   const model::RobotModel robot = model::RobotModel::load_default();
-  const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only};
+  const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only, farm.get()};
   std::vector<rollout::Scenario> scenarios;
   try {
     scenarios = rollout::stress_suite(p.setup(), options);
@@ -115,11 +126,17 @@ int run_stress_cli(const StressCliOptions& o) {
     }
     if (int rc = write_trace_of_scenario(robot, p, scenarios[0], o.seconds, o.trace); rc != 0) return rc;
   }
-  const rollout::StressReport r = rollout::run_stress(robot, p.setup(), options);
+  rollout::StressReport r;
+  try {
+    r = rollout::run_stress(robot, p.setup(), options);
+  } catch (const parallel::FarmError& e) {
+    std::fprintf(stderr, "pronk stress: %s; the suite stops unfinished\n", e.what());
+    return 1;
+  }
   if (o.json)
     std::cout << report_json(o.preset, r).dump(2) << "\n";
   else
-    print_table(o.preset, r, o.seconds);
+    print_table(o.preset, r, o.seconds, farm ? farm->describe() : "");
   return 0;
 }
 

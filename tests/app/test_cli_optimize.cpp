@@ -94,6 +94,28 @@ TEST(CliOptimize, CtrlCStopsCleanlyKeepsTheBestAndTheRunResumes) {
   std::filesystem::remove_all(dir);
 }
 
+// A run killed between writing a generation's history rows and its checkpoint leaves
+// rows the checkpoint does not know of (and maybe half a row): resuming drops them.
+TEST(CliOptimize, AResumeDropsHistoryRowsPastItsCheckpoint) {
+  const std::string dir = temp_dir();
+  const std::string args = "optimize --preset " + kPreset + kFree + "--evals 12 --threads 2 --out " + dir +
+                           "/best.json --history " + dir + "/h.csv";
+  auto r = run_pronk(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string whole;
+  {
+    std::ifstream in(dir + "/h.csv");
+    whole.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir + "/h.csv", std::ios::app) << "13,3,0,1.5,0,0,0\n14,3,0,1.4,0,0,0\n15,3,0,1.";
+  r = run_pronk(args + " --resume " + dir + "/best.json.checkpoint.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dir + "/h.csv");
+  const std::string after((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(after, whole);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliOptimize, BadInputIsOneClearError) {
   auto r = run_pronk("optimize --preset " + kPreset + " --free gait.no_such_thing --evals 4");
   EXPECT_EQ(r.status, 1);
