@@ -34,12 +34,34 @@ extern "C" void on_sigint(int) { g_stop = true; }
 // Rank 0 of an MPI job: OpenMPI's mpirun (without --enable-recovery) ends every rank with
 // SIGTERM, and SIGKILL a second later, when one rank dies; Slurm does so at the time
 // limit. The last finished generation's checkpoint is on disk already, so all that is
-// left is to say so; the message is made beforehand, as a handler may only write().
-char g_sigterm_message[1024];
+// left is to say so; the message is made beforehand, as a handler may only write(), in
+// one buffer while the handler may read the other.
+char g_sigterm_text[2][1200];
+std::atomic<const char*> g_sigterm_message{nullptr};
 extern "C" void on_sigterm(int) {
-  const ssize_t ignored = ::write(STDERR_FILENO, g_sigterm_message, std::strlen(g_sigterm_message));
-  (void)ignored;
+  if (const char* m = g_sigterm_message.load()) {
+    const ssize_t ignored = ::write(STDERR_FILENO, m, std::strlen(m));
+    (void)ignored;
+  }
   ::_exit(1);
+}
+
+// How a run stopped by a fault continues: `resumable` is the checkpoint of its last
+// finished generation (empty: there is none yet).
+std::string resume_advice(const std::string& resumable) {
+  if (resumable.empty()) return "no generation finished, so there is no checkpoint: start the run again";
+  return resumable + " holds the last finished generation: continue with --resume " + resumable;
+}
+
+void prepare_sigterm_message(const std::string& resumable) {
+  static int next = 0;
+  char* text = g_sigterm_text[next];
+  next ^= 1;
+  std::snprintf(text, sizeof g_sigterm_text[0],
+                "pronk optimize: stopped by SIGTERM (mpirun sends it to every rank when one dies, unless run with "
+                "--enable-recovery); %s\n",
+                resume_advice(resumable).c_str());
+  g_sigterm_message = text;
 }
 
 // A signal handler for as long as it is in scope.
@@ -259,14 +281,17 @@ int run_optimize(const OptimizeOptions& opt) {
   // generation (none yet: the one it resumed from, if any).
   std::string resumable = opt.resume;
   auto on_fault = [&](const parallel::FarmError& e) {
-    std::fprintf(stderr, "pronk optimize: %s; the run stops after %d roll-outs\n", e.what(), optimizer->evaluations());
-    if (resumable.empty())
-      std::fprintf(stderr, "pronk optimize: no generation finished, so there is no checkpoint: start the run again\n");
-    else
-      std::fprintf(stderr, "pronk optimize: %s holds the last finished generation: continue with --resume %s\n",
-                   resumable.c_str(), resumable.c_str());
+    std::fprintf(stderr, "pronk optimize: %s; the run stops after %d roll-outs\npronk optimize: %s\n", e.what(),
+                 optimizer->evaluations(), resume_advice(resumable).c_str());
     return 1;
   };
+  // SIGTERM, in an MPI job of several ranks, says where to resume.
+  std::optional<ScopedSignal> sigint, sigterm;
+  const bool several_ranks = farm && farm->ranks() > 1;
+  if (several_ranks) {
+    prepare_sigterm_message(resumable);
+    sigterm.emplace(SIGTERM, on_sigterm);
+  }
   if (!opt.quiet) {
     const std::string workers = farm ? farm->describe() : std::to_string(optimize::Evaluator(opt.threads).threads()) + " threads";
     std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %s, seed %.0f\n", names.size(),
@@ -278,21 +303,14 @@ int run_optimize(const OptimizeOptions& opt) {
   try {
     start_cost = optimizer->start_cost().total;
   } catch (const parallel::FarmError& e) {
+    sigterm.reset();
     return on_fault(e);
   }
   if (!opt.quiet) std::printf("start cost %.5g\n", start_cost);
   HistoryWriter history(opt.history, *optimizer, !opt.resume.empty());
 
   g_stop = false;
-  std::optional<ScopedSignal> sigint, sigterm;
-  sigint.emplace(SIGINT, on_sigint);
-  if (farm && farm->ranks() > 1) {
-    std::snprintf(g_sigterm_message, sizeof g_sigterm_message,
-                  "pronk optimize: stopped by SIGTERM (mpirun sends it to every rank when one dies, unless run with "
-                  "--enable-recovery); %s holds the last finished generation: continue with --resume %s\n",
-                  checkpoint.c_str(), checkpoint.c_str());
-    sigterm.emplace(SIGTERM, on_sigterm);
-  }
+  sigint.emplace(SIGINT, on_sigint);   // Ctrl-C stops between generations
   std::size_t written = 0;
   while (!optimizer->finished() && !g_stop) {
     optimize::GenerationReport r;
@@ -305,6 +323,7 @@ int run_optimize(const OptimizeOptions& opt) {
     history.write(optimizer->history(), written);
     written = optimizer->history().size();
     io::write_file_atomically(checkpoint, optimizer->save().dump());
+    if (several_ranks && resumable != checkpoint) prepare_sigterm_message(checkpoint);
     resumable = checkpoint;
     if (!opt.quiet) {
       std::printf("gen %4d  evals %5d/%d  best %10.5g  median %10.5g  ok %3.0f%%  sigma %.3g  %.1f evals/s  ETA %s",

@@ -29,6 +29,11 @@ class Channel {
   // The next message that has arrived, if any; never waits. Messages from one sender
   // arrive in the order they were sent.
   virtual std::optional<Message> poll() = 0;
+  // A rank of the job is gone: the channel must end without waiting for it (OpenMPI
+  // 4.1's MPI_Finalize waits for every rank, dead ones too, and can hang for ever). Every
+  // living rank is told to do the same (protocol.h), as one rank's finalize waits for the
+  // others.
+  virtual void abandon() {}
 };
 
 }  // namespace pronk::parallel

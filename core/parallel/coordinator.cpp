@@ -108,6 +108,7 @@ Coordinator::Coordinator(Channel& channel, const Fingerprint& mine, int threads,
   s.start_heartbeat();
   std::size_t joined = 0;
   std::string refusal;
+  bool missing = false;   // a rank did not join: it may be dead
   try {
     while (joined < s.remotes.size() && refusal.empty()) {
       while (auto m = channel.poll()) {
@@ -127,6 +128,7 @@ Coordinator::Coordinator(Channel& channel, const Fingerprint& mine, int threads,
       if (refusal.empty() && seconds_since(start) > options.timeout_s)
         for (const Remote& r : s.remotes)
           if (!r.joined) {
+            missing = true;
             refusal = who(r) + " did not join the farm within " + std::to_string(static_cast<int>(options.timeout_s)) +
                       " s (did it start the same command, and is it a farm command: optimize or stress?)";
             break;
@@ -139,18 +141,51 @@ Coordinator::Coordinator(Channel& channel, const Fingerprint& mine, int threads,
   if (!refusal.empty()) {
     WireWriter w = protocol::begin(Kind::refuse);
     w.text(refusal);
+    w.u64(missing);
     const std::string bytes = w.take();
     for (const Remote& r : s.remotes) channel.send(r.rank, bytes);
+    if (missing) channel.abandon();
     throw FarmError(refusal);
   }
   for (const Remote& r : s.remotes) channel.send(r.rank, protocol::bare(Kind::welcome));
 }
 
+// The end in two steps (protocol.h): stop, then, once every living worker has said
+// bye, finish; a worker gone before its bye makes every rank abandon MPI.
 Coordinator::~Coordinator() {
   State& s = *s_;
-  s.heartbeat = {};
   for (const Remote& r : s.remotes)
     if (!s.lost[r.rank]) s.channel.send(r.rank, protocol::bare(Kind::stop));
+  std::vector<bool> bye(s.remotes.size(), false);
+  for (bool waiting = true; waiting;) {
+    while (auto m = s.channel.poll()) {
+      try {
+        Remote& r = s.remote(m->from);
+        r.last_heard = Clock::now();
+        WireReader in(m->bytes);
+        if (protocol::kind_of(in) == Kind::bye) bye[static_cast<std::size_t>(r.rank - 1)] = true;
+      } catch (const std::exception&) {   // late results and the like: nothing to do now
+      }
+    }
+    waiting = false;
+    for (const Remote& r : s.remotes) {
+      if (s.lost[r.rank] || bye[static_cast<std::size_t>(r.rank - 1)]) continue;
+      if (seconds_since(r.last_heard) > s.options.timeout_s)
+        s.lost[r.rank] = true;
+      else
+        waiting = true;
+    }
+    if (waiting) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  bool abandon = false;
+  for (const Remote& r : s.remotes) abandon = abandon || s.lost[r.rank];
+  WireWriter w = protocol::begin(Kind::finish);
+  w.u64(abandon);
+  const std::string finish = w.take();
+  for (const Remote& r : s.remotes)
+    if (bye[static_cast<std::size_t>(r.rank - 1)]) s.channel.send(r.rank, finish);
+  if (abandon) s.channel.abandon();
+  s.heartbeat = {};   // only now: the workers wait for finish on rank 0's heartbeats
 }
 
 int Coordinator::ranks() const { return s_->channel.size(); }

@@ -2,6 +2,7 @@
 // messages. The only file that includes <mpi.h>.
 #include <mpi.h>
 
+#include <atomic>
 #include <chrono>
 #include <list>
 #include <mutex>
@@ -45,10 +46,14 @@ class MpiChannel final : public Channel {
       lock.lock();
     }
     for (auto& p : pending_) MPI_Request_free(&p.request);
-    MPI_Finalize();
+    // With a rank gone, OpenMPI 4.1's MPI_Finalize may wait for it for ever (seen here
+    // in 2 of 10 runs with a killed worker); every living rank skips it alike
+    // (protocol.h), and the launcher sees processes that ended.
+    if (!abandoned_) MPI_Finalize();
   }
 
   int rank() const override { return rank_; }
+  void abandon() override { abandoned_ = true; }
   int size() const override { return size_; }
 
   void send(int to, std::string bytes) override {
@@ -95,6 +100,7 @@ class MpiChannel final : public Channel {
   std::mutex mutex_;
   std::list<Pending> pending_;   // a list: buffers in flight keep their addresses
   int rank_ = 0, size_ = 1;
+  std::atomic<bool> abandoned_{false};
 };
 
 }  // namespace

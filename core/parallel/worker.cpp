@@ -52,7 +52,7 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
                       " s (it has probably died); this rank stops");
   };
 
-  // The handshake: rank 0 welcomes, refuses, or stops before any work.
+  // The handshake: rank 0 welcomes or refuses this rank.
   for (bool welcomed = false; !welcomed;) {
     while (!welcomed) {
       auto m = channel.poll();
@@ -62,14 +62,19 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
       WireReader in(m->bytes);
       switch (protocol::kind_of(in)) {
         case Kind::welcome: welcomed = true; break;
-        case Kind::refuse: return ServeEnd::refused;
-        case Kind::stop: return ServeEnd::stopped;
+        case Kind::refuse:
+          in.text();
+          if (in.u64() != 0) channel.abandon();
+          return ServeEnd::refused;
         case Kind::heartbeat: break;
         default: throw FarmError("rank 0 sent a farm message out of turn before the start");
       }
     }
     if (!welcomed) {
-      check_rank0();
+      if (seconds_since(last_heard) > options.timeout_s) {
+        channel.abandon();
+        check_rank0();
+      }
       beat();
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
@@ -83,7 +88,6 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
   std::shared_ptr<const ReceivedBatch> batch;
   std::int64_t batch_id = -1;
   int running = 0;
-  bool stopping = false;
   for (int k = 0; k < threads; ++k) channel.send(0, protocol::bare(Kind::request));
 
   auto start_task = [&](std::int64_t id, std::size_t i) {
@@ -107,16 +111,20 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
     });
   };
 
-  // How the loop ends besides a stop: rank 0 went silent, or this rank met a message it
-  // cannot follow (and told rank 0, which reports it).
-  enum class Ending { stop, rank0_silent, told_rank0 } ending = Ending::stop;
-  for (;;) {
+  // The end has two steps, so that every living rank ends MPI the same way: rank 0
+  // says stop, this rank answers bye once its roll-outs are done, and rank 0's finish
+  // says whether every rank said bye (MPI_Finalize) or one is gone (abandon()).
+  bool failed = false;       // met a message it cannot follow and told rank 0: no more work
+  bool stop_asked = false, said_bye = false, finished = false;
+  while (!finished) {
     try {
       while (auto m = channel.poll()) {
-        if (m->from != 0 || stopping) continue;
+        if (m->from != 0) continue;
         last_heard = Clock::now();
         WireReader in(m->bytes);
-        switch (protocol::kind_of(in)) {
+        const Kind kind = protocol::kind_of(in);
+        if ((failed || stop_asked) && (kind == Kind::batch || kind == Kind::task)) continue;
+        switch (kind) {
           case Kind::batch: {
             const auto id = static_cast<std::int64_t>(in.u64());
             if (!shipped) throw FarmError("this rank could not load the robot model file");
@@ -129,19 +137,18 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
             start_task(id, in.u64());
             break;
           }
-          case Kind::stop: stopping = true; break;
+          case Kind::stop: stop_asked = true; break;
+          case Kind::finish:
+            if (in.u64() != 0) channel.abandon();
+            finished = true;
+            break;
           case Kind::heartbeat: break;
           default: throw FarmError("rank 0 sent a farm message out of turn");
         }
       }
-    } catch (const std::exception& e) {   // FarmError, WireError
+    } catch (const std::exception& e) {   // FarmError, WireError: rank 0 reports it
       channel.send(0, failed_message(e.what()));
-      ending = Ending::told_rank0;
-      stopping = true;
-    }
-    if (!stopping && seconds_since(last_heard) > options.timeout_s) {
-      ending = Ending::rank0_silent;
-      stopping = true;
+      failed = true;
     }
 
     std::vector<std::string> out;
@@ -151,21 +158,31 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
     }
     for (auto& message : out) {
       --running;
-      if (ending != Ending::stop) continue;
+      if (failed || stop_asked) continue;
       channel.send(0, std::move(message));
-      if (!stopping) channel.send(0, protocol::bare(Kind::request));
+      channel.send(0, protocol::bare(Kind::request));
     }
-    // Running roll-outs hold the batch and the outbox: they finish first.
-    if (stopping && running == 0) break;
+    // Running roll-outs hold the batch and the outbox: bye only once they are done.
+    if (stop_asked && !said_bye && running == 0) {
+      channel.send(0, protocol::bare(Kind::bye));
+      said_bye = true;
+    }
+    if (!finished && seconds_since(last_heard) > options.timeout_s) {
+      // Rank 0 is gone, and MPI_Finalize would wait for it.
+      channel.abandon();
+      while (running > 0) {
+        std::unique_lock lock(outbox->mutex);
+        outbox->wake.wait_for(lock, std::chrono::milliseconds(10));
+        running -= static_cast<int>(outbox->messages.size());
+        outbox->messages.clear();
+      }
+      check_rank0();
+    }
     beat();
     std::unique_lock lock(outbox->mutex);
     outbox->wake.wait_for(lock, std::chrono::milliseconds(1), [&] { return !outbox->messages.empty(); });
   }
-  if (ending == Ending::told_rank0) return ServeEnd::failed;
-  if (ending == Ending::rank0_silent)
-    throw FarmError("rank 0 sent nothing for " + std::to_string(static_cast<int>(options.timeout_s)) +
-                    " s (it has probably died); this rank stops");
-  return ServeEnd::stopped;
+  return failed ? ServeEnd::failed : ServeEnd::stopped;
 }
 
 }  // namespace pronk::parallel

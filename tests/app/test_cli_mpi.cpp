@@ -126,7 +126,19 @@ Killed run_and_kill_rank2(const std::string& command, const std::string& dir) {
     if (k.victim == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   if (k.victim > 0) ::kill(k.victim, SIGKILL);
-  if (!ended) ::waitpid(pid, &raw, 0);
+  // The job must end by itself; if it hangs, end it (mpirun passes SIGTERM on to its
+  // ranks) and say so instead of waiting for the test's timeout.
+  for (int i = 0; i < 1200 && !ended; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ended = ::waitpid(pid, &raw, WNOHANG) == pid;
+  }
+  if (!ended) {
+    ADD_FAILURE() << "the job did not end within 120 s of the kill";
+    ::kill(pid, SIGTERM);
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &raw, 0);
+  }
   k.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   k.out = read_file(dir + "/out.txt");
   k.err = read_file(dir + "/err.txt");

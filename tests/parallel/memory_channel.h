@@ -2,6 +2,7 @@
 // Ranks as threads of one test process: a Channel per rank over shared in-memory queues,
 // in order per sender as MPI keeps them. cut() makes a rank vanish as a killed process
 // would: it neither sends nor receives from then on.
+#include <atomic>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -61,10 +62,13 @@ class MemoryChannel final : public parallel::Channel {
   int size() const override { return net_.size(); }
   void send(int to, std::string bytes) override { net_.send(rank_, to, std::move(bytes)); }
   std::optional<parallel::Message> poll() override { return net_.poll(rank_); }
+  void abandon() override { abandoned_ = true; }
+  bool abandoned() const { return abandoned_; }
 
  private:
   MemoryNetwork& net_;
   int rank_;
+  std::atomic<bool> abandoned_{false};
 };
 
 }  // namespace pronk::test

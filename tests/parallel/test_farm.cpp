@@ -50,6 +50,7 @@ class Workers {
   }
   ~Workers() { join(); }
   const std::variant<std::monostate, parallel::ServeEnd, std::string>& end(int rank) const { return ends_[rank - 1]; }
+  bool abandoned(int rank) const { return channels_[rank - 1]->abandoned(); }
 
  private:
   std::vector<std::unique_ptr<test::MemoryChannel>> channels_;
@@ -113,6 +114,10 @@ TEST(RolloutFarm, GivesTheResultsOfOneProcessForPlainAndScenarioBatches) {
   EXPECT_GT(net.sent(1) + net.sent(2), 2 * 2 + 10);
   EXPECT_EQ(std::get<parallel::ServeEnd>(workers.end(1)), parallel::ServeEnd::stopped);
   EXPECT_EQ(std::get<parallel::ServeEnd>(workers.end(2)), parallel::ServeEnd::stopped);
+  // Every rank said bye: all end MPI normally.
+  EXPECT_FALSE(zero.abandoned());
+  EXPECT_FALSE(workers.abandoned(1));
+  EXPECT_FALSE(workers.abandoned(2));
 }
 
 TEST(RolloutFarm, AnOptimizationIsTheSameOnAFarm) {
@@ -208,6 +213,10 @@ TEST(RolloutFarm, AVanishedWorkerStopsTheRunWithItsName) {
   const std::string* lost = std::get_if<std::string>(&workers.end(2));
   ASSERT_NE(lost, nullptr);
   EXPECT_NE(lost->find("rank 0 sent nothing"), std::string::npos) << *lost;
+  // With a rank gone, every rank ends without waiting for it (no MPI_Finalize).
+  EXPECT_TRUE(zero.abandoned());
+  EXPECT_TRUE(workers.abandoned(1));
+  EXPECT_TRUE(workers.abandoned(2));
 }
 
 TEST(RolloutFarm, ACancelledBatchLeavesTheFarmUsable) {
