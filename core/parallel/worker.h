@@ -11,7 +11,7 @@
 namespace pronk::parallel {
 
 enum class ServeEnd {
-  stopped,   // rank 0 finished (or stopped before any work, e.g. on a bad preset)
+  stopped,   // rank 0 finished (also right after the start, say on a bad preset)
   refused,   // rank 0 refused this rank: another build or preset (rank 0 says why)
   failed,    // this rank could not go on and told rank 0 why (rank 0 says it)
 };
