@@ -8,15 +8,19 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
+#include <unistd.h>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "farm.h"
 #include "io/atomic_file.h"
 #include "optimize/gait_optimizer.h"
 #include "preset/preset.h"
@@ -26,6 +30,52 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_sigint(int) { g_stop = true; }
+
+// Rank 0 of an MPI job: OpenMPI's mpirun (without --enable-recovery) ends every rank with
+// SIGTERM, and SIGKILL a second later, when one rank dies; Slurm does so at the time
+// limit. The last finished generation's checkpoint is on disk already, so all that is
+// left is to say so; the message is made beforehand, as a handler may only write(), in
+// one buffer while the handler may read the other.
+char g_sigterm_text[2][1200];
+std::atomic<const char*> g_sigterm_message{nullptr};
+extern "C" void on_sigterm(int) {
+  if (const char* m = g_sigterm_message.load()) {
+    const ssize_t ignored = ::write(STDERR_FILENO, m, std::strlen(m));
+    (void)ignored;
+  }
+  ::_exit(1);
+}
+
+// How a run stopped by a fault continues: `resumable` is the checkpoint of its last
+// finished generation (empty: there is none yet).
+std::string resume_advice(const std::string& resumable) {
+  if (resumable.empty()) return "no generation finished, so there is no checkpoint: start the run again";
+  return resumable + " holds the last finished generation: continue with --resume " + resumable;
+}
+
+void prepare_sigterm_message(const std::string& resumable) {
+  static int next = 0;
+  char* text = g_sigterm_text[next];
+  next ^= 1;
+  std::snprintf(text, sizeof g_sigterm_text[0],
+                "pronk optimize: stopped by SIGTERM (mpirun sends it to every rank when one dies, unless run with "
+                "--enable-recovery); %s\n",
+                resume_advice(resumable).c_str());
+  g_sigterm_message = text;
+}
+
+// A signal handler for as long as it is in scope.
+class ScopedSignal {
+ public:
+  ScopedSignal(int signal, void (*handler)(int)) : signal_(signal), previous_(std::signal(signal, handler)) {}
+  ~ScopedSignal() { std::signal(signal_, previous_); }
+  ScopedSignal(const ScopedSignal&) = delete;
+  ScopedSignal& operator=(const ScopedSignal&) = delete;
+
+ private:
+  int signal_;
+  void (*previous_)(int);
+};
 
 struct OptimizeOptions {
   std::string preset;
@@ -91,8 +141,11 @@ bool parse_free(const std::string& arg, const optimize::ParamSpace& space, optim
 // The history CSV: one row per roll-out with every cost term and free parameter.
 class HistoryWriter {
  public:
+  // Appending (a resumed run), rows past the checkpoint's `evaluations` go first: a run
+  // ended between writing a generation's rows and its checkpoint would repeat them.
   HistoryWriter(const std::string& path, const optimize::GaitOptimizer& opt, bool append) : path_(path) {
     if (path.empty()) return;
+    if (append) keep_rows_up_to(opt.evaluations());
     file_.open(path, append ? std::ios::app : std::ios::trunc);
     if (!file_) throw io::IoError(path + " cannot be written");
     if (!append) {
@@ -125,11 +178,38 @@ class HistoryWriter {
   }
 
  private:
+  void keep_rows_up_to(int evaluations) {
+    std::ifstream in(path_);
+    if (!in) return;
+    std::string kept, line;
+    bool dropped = false;
+    for (bool header = true; std::getline(in, line); header = false) {
+      // A row without its newline was cut short; a row's first field is its evaluation.
+      const bool whole = !in.eof();
+      if (header || (whole && std::atoi(line.c_str()) <= evaluations && std::atoi(line.c_str()) > 0))
+        kept += line + "\n";
+      else
+        dropped = true;
+    }
+    in.close();
+    if (dropped) io::write_file_atomically(path_, kept);
+  }
+
   std::string path_;
   std::ofstream file_;
 };
 
 int run_optimize(const OptimizeOptions& opt) {
+  if (is_worker_rank()) return serve_farm("optimize", opt.preset, opt.threads);
+  // Rank 0 of an MPI job: the handshake comes first, so that every later way out (a bad
+  // preset, say) tells the workers to stop as the farm goes.
+  std::unique_ptr<parallel::Coordinator> farm;
+  try {
+    farm = start_farm("optimize", opt.preset, opt.threads);
+  } catch (const parallel::FarmError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
   preset::Preset start;
   try {
     start = preset::load(opt.preset);
@@ -179,7 +259,7 @@ int run_optimize(const OptimizeOptions& opt) {
   const model::RobotModel robot = model::RobotModel::load_default();
   std::unique_ptr<optimize::GaitOptimizer> optimizer;
   try {
-    optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads);
+    optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads, farm.get());
     if (!opt.resume.empty()) {
       std::ifstream in(opt.resume);
       if (!in) {
@@ -197,23 +277,54 @@ int run_optimize(const OptimizeOptions& opt) {
   }
 
   const auto& names = optimizer->space().free_names();
-  const double start_cost = optimizer->start_cost().total;
-  if (!opt.quiet) {
-    std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %d threads, seed %.0f\n", names.size(),
-                opt.preset.c_str(), optimizer->settings().evaluations, settings.rollout_seconds,
-                optimize::Evaluator(opt.threads).threads(), settings.seed);
-    std::printf("start cost %.5g\n", start_cost);
+  // Where a run stopped by a fault continues from: the checkpoint of its last finished
+  // generation (none yet: the one it resumed from, if any).
+  std::string resumable = opt.resume;
+  auto on_fault = [&](const parallel::FarmError& e) {
+    std::fprintf(stderr, "pronk optimize: %s; the run stops after %d roll-outs\npronk optimize: %s\n", e.what(),
+                 optimizer->evaluations(), resume_advice(resumable).c_str());
+    return 1;
+  };
+  // SIGTERM, in an MPI job of several ranks, says where to resume.
+  std::optional<ScopedSignal> sigint, sigterm;
+  const bool several_ranks = farm && farm->ranks() > 1;
+  if (several_ranks) {
+    prepare_sigterm_message(resumable);
+    sigterm.emplace(SIGTERM, on_sigterm);
   }
+  if (!opt.quiet) {
+    const std::string workers = farm ? farm->describe() : std::to_string(optimize::Evaluator(opt.threads).threads()) + " threads";
+    std::printf("optimizing %zu parameters of %s: %d roll-outs of %.1f s, %s, seed %.0f\n", names.size(),
+                opt.preset.c_str(), optimizer->settings().evaluations, settings.rollout_seconds, workers.c_str(),
+                settings.seed);
+    std::fflush(stdout);
+  }
+  double start_cost = 0;
+  try {
+    start_cost = optimizer->start_cost().total;
+  } catch (const parallel::FarmError& e) {
+    sigterm.reset();
+    return on_fault(e);
+  }
+  if (!opt.quiet) std::printf("start cost %.5g\n", start_cost);
   HistoryWriter history(opt.history, *optimizer, !opt.resume.empty());
 
   g_stop = false;
-  auto previous = std::signal(SIGINT, on_sigint);
+  sigint.emplace(SIGINT, on_sigint);   // Ctrl-C stops between generations
   std::size_t written = 0;
   while (!optimizer->finished() && !g_stop) {
-    const auto r = optimizer->step();
+    optimize::GenerationReport r;
+    try {
+      r = optimizer->step();
+    } catch (const parallel::FarmError& e) {
+      sigterm.reset();
+      return on_fault(e);
+    }
     history.write(optimizer->history(), written);
     written = optimizer->history().size();
     io::write_file_atomically(checkpoint, optimizer->save().dump());
+    if (several_ranks && resumable != checkpoint) prepare_sigterm_message(checkpoint);
+    resumable = checkpoint;
     if (!opt.quiet) {
       std::printf("gen %4d  evals %5d/%d  best %10.5g  median %10.5g  ok %3.0f%%  sigma %.3g  %.1f evals/s  ETA %s",
                   r.generation, r.evaluations, r.budget, r.best_cost, r.median_cost, 100 * r.success_fraction, r.sigma,
@@ -223,7 +334,8 @@ int run_optimize(const OptimizeOptions& opt) {
       std::fflush(stdout);
     }
   }
-  std::signal(SIGINT, previous);
+  sigint.reset();
+  sigterm.reset();
 
   preset::Preset best = start;
   best.set_setup(optimizer->best_setup());
