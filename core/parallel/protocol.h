@@ -9,6 +9,7 @@
 // to a worker once, before its first task of that batch. The end: stop, bye (the
 // worker's roll-outs are done), finish; `abandon` 1 means a rank is gone and every rank
 // ends without MPI_Finalize, which in OpenMPI 4.1 can wait for a dead rank for ever.
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -16,6 +17,10 @@
 #include "parallel/wire.h"
 
 namespace pronk::parallel::protocol {
+
+// Both ends time heartbeats and silences on the steady clock.
+using Clock = std::chrono::steady_clock;
+inline double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 enum class Kind : std::uint64_t {
   hello = 1, welcome, refuse, request, batch, task, result, failed, heartbeat, stop, bye, finish

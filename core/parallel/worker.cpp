@@ -16,10 +16,9 @@
 namespace pronk::parallel {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using protocol::Clock;
 using protocol::Kind;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using protocol::seconds_since;
 
 // What the roll-out threads hand back to the message loop: finished messages.
 struct Outbox {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rollout/attitude.h"
+
 namespace pronk::rollout {
 
 FallCheck check_fall(const sim::RobotState& s) {
@@ -18,8 +20,8 @@ FallCheck check_fall(const sim::RobotState& s) {
     if (s.knee_contact[leg]) return {true, std::string("the ") + model::kLegNames[leg] + " knee touched the ground"};
   // Roll and pitch from the body's z axis: tilt about the world-aligned heading axes.
   const Eigen::Matrix3d R = s.base_pose.linear();
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double pitch = pitch_of(R);
+  const double roll = roll_of(R);
   if (std::abs(roll) > kMaxTilt) return {true, "roll exceeded 60 degrees"};
   if (std::abs(pitch) > kMaxTilt) return {true, "pitch exceeded 60 degrees"};
   return {};

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "gait/diagram.h"
+#include "rollout/attitude.h"
 
 namespace pronk::rollout {
 namespace {
@@ -17,9 +18,6 @@ constexpr double kPowerPenaltyFrom = 150.0; // [W]
 // goes on and no new footfall is counted.
 constexpr double kMinFlightOfFoot = 0.02;   // [s]
 
-double heading_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
-double pitch_of(const Eigen::Matrix3d& R) { return std::asin(std::clamp(-R(2, 0), -1.0, 1.0)); }
-double roll_of(const Eigen::Matrix3d& R) { return std::atan2(R(2, 1), R(2, 2)); }
 double wrap01(double x) { return x - std::floor(x); }
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "rollout/attitude.h"
+
 namespace pronk::rollout {
 namespace {
 
@@ -82,8 +84,7 @@ ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup_i
     const double t = sim.gait_time_s();
     if (next_push < sc.pushes.size() && t >= sc.pushes[next_push].start_gait_s) {
       const Push& p = sc.pushes[next_push++];
-      const Eigen::Matrix3d R = sim.state().base_pose.linear();
-      const double heading = std::atan2(R(1, 0), R(0, 0));
+      const double heading = heading_of(sim.state().base_pose.linear());
       sim.world().set_base_push(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) * p.force_heading_n);
       push_end_s = p.start_gait_s + p.duration_s;
     } else if (push_end_s >= 0 && t >= push_end_s) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "io/atomic_file.h"
+#include "rollout/attitude.h"
 
 namespace pronk::rollout {
 namespace {
@@ -14,7 +15,7 @@ constexpr std::array<const char*, 4> kLegs = {"LF", "RF", "LH", "RH"};
 // Roll, pitch, yaw (Z-Y-X) of an orientation [rad].
 Eigen::Vector3d rpy(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+  return {roll_of(R), pitch_of(R), heading_of(R)};
 }
 
 void add_xyz(std::vector<std::string>& c, const std::string& stem, const char* unit) {
