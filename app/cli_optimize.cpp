@@ -155,8 +155,10 @@ class HistoryWriter {
       file_ << "\n";
     }
   }
+  // Throws IoError when the rows cannot be written (a full disk, say): a history that
+  // silently stops would look like a finished run.
   void write(const std::vector<optimize::RolloutRecord>& all, std::size_t from) {
-    if (!file_) return;
+    if (path_.empty()) return;
     char buf[64];
     for (std::size_t i = from; i < all.size(); ++i) {
       const auto& r = all[i];
@@ -175,6 +177,7 @@ class HistoryWriter {
       file_ << "\n";
     }
     file_.flush();
+    if (!file_) throw io::IoError(path_ + " cannot be written: " + std::strerror(errno));
   }
 
  private:
@@ -280,7 +283,7 @@ int run_optimize(const OptimizeOptions& opt) {
   // Where a run stopped by a fault continues from: the checkpoint of its last finished
   // generation (none yet: the one it resumed from, if any).
   std::string resumable = opt.resume;
-  auto on_fault = [&](const parallel::FarmError& e) {
+  auto on_fault = [&](const std::exception& e) {
     std::fprintf(stderr, "pronk optimize: %s; the run stops after %d roll-outs\npronk optimize: %s\n", e.what(),
                  optimizer->evaluations(), resume_advice(resumable).c_str());
     return 1;
@@ -307,7 +310,13 @@ int run_optimize(const OptimizeOptions& opt) {
     return on_fault(e);
   }
   if (!opt.quiet) std::printf("start cost %.5g\n", start_cost);
-  HistoryWriter history(opt.history, *optimizer, !opt.resume.empty());
+  std::optional<HistoryWriter> history;
+  try {
+    history.emplace(opt.history, *optimizer, !opt.resume.empty());
+  } catch (const io::IoError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
 
   g_stop = false;
   sigint.emplace(SIGINT, on_sigint);   // Ctrl-C stops between generations
@@ -320,9 +329,17 @@ int run_optimize(const OptimizeOptions& opt) {
       sigterm.reset();
       return on_fault(e);
     }
-    history.write(optimizer->history(), written);
-    written = optimizer->history().size();
-    io::write_file_atomically(checkpoint, optimizer->save().dump());
+    try {
+      // A full disk or a folder gone read-only stops the run here; the last checkpoint
+      // written (the previous generation's, never half a file) is where it resumes.
+      history->write(optimizer->history(), written);
+      written = optimizer->history().size();
+      io::write_file_atomically(checkpoint, optimizer->save().dump());
+    } catch (const io::IoError& e) {
+      sigint.reset();
+      sigterm.reset();
+      return on_fault(e);
+    }
     if (several_ranks && resumable != checkpoint) prepare_sigterm_message(checkpoint);
     resumable = checkpoint;
     if (!opt.quiet) {

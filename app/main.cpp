@@ -58,6 +58,12 @@ int main(int argc, char** argv) {
     if (worker) return 2;
     std::fprintf(stderr, "pronk: %s\n\n%s", e.what(), app.help().c_str());
     return 2;
+  } catch (const std::exception& e) {
+    // The last line of defence: a command's own error that it did not catch (each
+    // command reports its expected errors itself) is still one line and exit 1, not an
+    // abort with a core dump.
+    std::fprintf(stderr, "pronk: %s\n", e.what());
+    return 1;
   }
   // `pronk` alone opens the GUI with the default preset.
   if (app.get_subcommands().empty()) return pronk::app::run_gui_default();

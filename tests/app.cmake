@@ -18,3 +18,8 @@ if(TARGET pronk AND PRONK_WITH_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(test_cli_mpi PRIVATE PRONK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_cli_mpi pronk)
 endif()
+# Writes that fail (full disk, read-only folder) and runs killed with SIGKILL (tmpfs mounts: root).
+if(TARGET pronk)
+  pronk_add_test(test_write_faults SOURCES app/test_write_faults.cpp LIBS pronk_preset nlohmann_json::nlohmann_json)
+  add_dependencies(test_write_faults pronk)
+endif()

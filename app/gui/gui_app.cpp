@@ -70,6 +70,13 @@ std::optional<ImVec2> GuiApp::item_centre(const std::string& id) const {
   return ImVec2(0.5f * (it->second.first.x + it->second.second.x), 0.5f * (it->second.first.y + it->second.second.y));
 }
 
+std::vector<std::string> GuiApp::item_ids() const {
+  std::vector<std::string> ids;
+  for (const auto& [id, rect] : item_rects_) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 void GuiApp::note_text(const std::string& id, std::string text) { item_texts_[id] = std::move(text); }
 
 std::optional<std::string> GuiApp::item_text(const std::string& id) const {
@@ -204,6 +211,8 @@ bool GuiApp::save_as(const fs::path& path) {
     preset::save(p, path);  // atomic: a temporary file renamed over the old one
   } catch (const std::exception& e) {
     status_ = std::string("not saved: ") + e.what();
+    save_error_ = e.what();
+    show_save_error_ = true;
     return false;
   }
   preset_ = p;

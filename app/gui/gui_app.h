@@ -97,6 +97,8 @@ class GuiApp {
   // The text a named item showed in the last frame ("stress.score", "stress.row.nominal"
   // for a table row's cells joined by " | "), or nullopt: what a user reads there.
   std::optional<std::string> item_text(const std::string& id) const;
+  // Every id item_centre() knows (drawn in this frame or an earlier one), sorted.
+  std::vector<std::string> item_ids() const;
   // Where a world point appears on the screen in the viewport (last frame's camera).
   std::optional<ImVec2> viewport_point(const Eigen::Vector3d& world) const;
 
@@ -136,6 +138,9 @@ class GuiApp {
   void draw_stress_panel();
   void draw_dialogs();
   void refresh_preset_list();
+  // Where the Save as dialog's text saves: `name`.json in the presets folder, or a path
+  // (with '/'; relative ones from the presets folder). Empty if it names no file.
+  std::filesystem::path save_as_target(const std::string& name) const;
   void load_preset(preset::Preset p, const std::filesystem::path& path);
 
   const model::RobotModel& model_;
@@ -180,7 +185,10 @@ class GuiApp {
 
   std::vector<std::filesystem::path> preset_files_;
   double preset_list_age_s_ = 1e9;
-  char save_as_name_[128] = "";
+  char save_as_name_[512] = "";  // a name in the presets folder, or a path
+  // A save that failed: the "Not saved" dialog shows why; the edits stay as they are.
+  std::string save_error_;
+  bool show_save_error_ = false;
   std::optional<std::filesystem::path> pending_open_;
   bool ask_close_ = false;
   bool close_confirmed_ = false;

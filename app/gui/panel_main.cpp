@@ -49,15 +49,20 @@ void GuiApp::draw_menu_bar() {
     ImGui::EndMenu();
   }
   // Right: the preset, its unsaved-changes mark, the frame rate.
+  // A long status (an error with a path) is cut to fit; hovering shows all of it.
+  const std::string status = status_.size() <= 60 ? status_ : status_.substr(0, 57) + "...";
   char right[256];
   std::snprintf(right, sizeof right, "%s%s   %s   %.0f fps (%.1f ms)",
-                path_.empty() ? "untitled" : path_.filename().string().c_str(), dirty() ? " *" : "",
-                status_.size() < 60 ? status_.c_str() : "", frame_ms_ > 0 ? 1000.0 / frame_ms_ : 0.0, frame_ms_);
+                path_.empty() ? "untitled" : path_.filename().string().c_str(), dirty() ? " *" : "", status.c_str(),
+                frame_ms_ > 0 ? 1000.0 / frame_ms_ : 0.0, frame_ms_);
   const float w = ImGui::CalcTextSize(right).x;
   ImGui::SameLine(ImGui::GetWindowWidth() - w - 2 * ImGui::GetStyle().ItemSpacing.x);
   if (dirty()) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "%s", right);
   else ImGui::TextUnformatted(right);
-  if (dirty() && ImGui::IsItemHovered()) ImGui::SetTooltip("unsaved changes: Ctrl+S saves");
+  if (ImGui::IsItemHovered()) {
+    if (dirty()) ImGui::SetTooltip("unsaved changes: Ctrl+S saves\n%s", status_.c_str());
+    else if (status != status_) ImGui::SetTooltip("%s", status_.c_str());
+  }
   ImGui::EndMainMenuBar();
 }
 
@@ -106,11 +111,38 @@ void GuiApp::draw_dialogs() {
       pending_open_.reset();
       ImGui::CloseCurrentPopup();
     }
+    note("open.discard");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
+    const bool cancel = ImGui::Button("Cancel");
+    note("open.cancel");
+    if (cancel) {
       pending_open_.reset();
       ImGui::CloseCurrentPopup();
     }
+    ImGui::EndPopup();
+  }
+
+  // Before the Save as dialog: its "Save as..." button opens that one in the same frame.
+  if (show_save_error_) {
+    show_save_error_ = false;
+    ImGui::OpenPopup("Not saved");
+  }
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Not saved", nullptr, modal)) {
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.35f, 1.0f), "The preset was not saved:");
+    ImGui::PushTextWrapPos(32 * ImGui::GetFontSize());
+    ImGui::TextUnformatted(save_error_.c_str());
+    note_text("save_error.message", save_error_);
+    ImGui::PopTextWrapPos();
+    ImGui::TextUnformatted("Your changes are kept. Save them somewhere else?");
+    if (ImGui::Button("Save as...")) {
+      ask_save_as_ = true;
+      ImGui::CloseCurrentPopup();
+    }
+    note("save_error.save_as");
+    ImGui::SameLine();
+    if (ImGui::Button("OK")) ImGui::CloseCurrentPopup();
+    note("save_error.ok");
     ImGui::EndPopup();
   }
 
@@ -121,26 +153,41 @@ void GuiApp::draw_dialogs() {
   }
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Save as", nullptr, modal)) {
-    ImGui::Text("Save the preset in %s as", presets_dir_.string().c_str());
-    ImGui::SetNextItemWidth(18 * ImGui::GetFontSize());
-    ImGui::InputText(".json", save_as_name_, sizeof save_as_name_);
-    const std::string name = save_as_name_;
-    const bool valid = !name.empty() && name.find('/') == std::string::npos && name != "." && name != "..";
-    const fs::path target = presets_dir_ / (name + ".json");
+    ImGui::Text("Save the preset in %s as (or give a path)", presets_dir_.string().c_str());
+    ImGui::SetNextItemWidth(24 * ImGui::GetFontSize());
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::InputText("##save_as_name", save_as_name_, sizeof save_as_name_);
+    note("save_as.name");
+    note_text("save_as.name", save_as_name_);
+    const fs::path target = save_as_target(save_as_name_);
+    const bool valid = !target.empty();
     std::error_code ec;
     const bool exists = valid && fs::exists(target, ec);
+    if (valid) ImGui::TextDisabled("%s", target.string().c_str());
     if (exists) ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s exists and will be replaced.", target.filename().string().c_str());
-    if (!valid) ImGui::TextDisabled("a file name without '/'");
+    if (!valid) ImGui::TextDisabled("a file name, or a path into a folder that exists");
     ImGui::BeginDisabled(!valid);
     if (ImGui::Button(exists ? "Replace" : "Save")) {
       save_as(target);
       ImGui::CloseCurrentPopup();
     }
+    note("save_as.save");
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
+
+fs::path GuiApp::save_as_target(const std::string& name) const {
+  if (name.empty() || name == "." || name == "..") return {};
+  fs::path target = name.find('/') == std::string::npos ? presets_dir_ / name : fs::path(name);
+  if (target.is_relative() && name.find('/') != std::string::npos) target = presets_dir_ / target;
+  if (target.extension() != ".json") target += ".json";
+  const std::string file = target.filename().string();
+  std::error_code ec;
+  if (file == ".json" || !fs::is_directory(target.parent_path(), ec)) return {};
+  return target;
 }
 
 void GuiApp::refresh_preset_list() {

@@ -65,11 +65,15 @@ bool contains_text(std::string_view name, const char* filter) {
 void GuiApp::draw_params_window() {
   if (begin_fixed_window("Parameters", layout_.params)) {
     if (ImGui::BeginTabBar("##left_tabs")) {
-      if (ImGui::BeginTabItem("Parameters")) {
+      const bool params = ImGui::BeginTabItem("Parameters");
+      note("tab.parameters");
+      if (params) {
         draw_params_panel();
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Presets")) {
+      const bool presets = ImGui::BeginTabItem("Presets");
+      note("tab.presets");
+      if (presets) {
         draw_presets_panel();
         ImGui::EndTabItem();
       }
@@ -185,6 +189,7 @@ void GuiApp::draw_presets_panel() {
     if (ImGui::Selectable(f.filename().string().c_str(), current, ImGuiSelectableFlags_AllowDoubleClick) &&
         ImGui::IsMouseDoubleClicked(0) && !current)
       pending_open_ = f;
+    note(("preset." + f.filename().string()).c_str());
   }
   ImGui::EndChild();
 }

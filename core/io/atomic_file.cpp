@@ -1,9 +1,11 @@
 #include "io/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <system_error>
 
@@ -13,11 +15,34 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path folder_of(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
+
+// A writer killed (kill -9, power cut) between creating its temporary and the rename
+// leaves the temporary behind: the final file is whole, but the hidden leftovers would
+// pile up. Each write of `final_path` removes those of writers no longer running.
+void remove_leftovers(const fs::path& final_path, const std::string& prefix) {
+  std::error_code ec;
+  for (fs::directory_iterator it(folder_of(final_path), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    char* rest = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &rest, 10);
+    if (*rest != '\0' || pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
+    }
+  }
+}
 }  // namespace
 
 AtomicFile::AtomicFile(fs::path final_path) : final_(std::move(final_path)) {
   // A leading dot hides the half-written file; the pid keeps two writers apart.
-  temp_ = folder_of(final_) / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "." + std::string here.
+  std::string prefix = ".";
+  prefix += final_.filename().string();
+  prefix += ".partial-";
+  remove_leftovers(final_, prefix);
+  temp_ = folder_of(final_) / (prefix + std::to_string(::getpid()));
 }
 
 AtomicFile::~AtomicFile() {

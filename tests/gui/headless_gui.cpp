@@ -101,7 +101,8 @@ void HeadlessGui::type(std::string_view text) {
     int k = -1;
     if (c >= '0' && c <= '9') k = gui::keys::k0 + (c - '0');
     else if (c == '.') k = gui::keys::kPeriod;
-    else if (c == '-') k = 45;  // GLFW_KEY_MINUS
+    else if (c == '-' || c == '_') k = 45;  // GLFW_KEY_MINUS ('_' is its shifted character)
+    else if (c == '/') k = 47;              // GLFW_KEY_SLASH
     else if (c >= 'a' && c <= 'z') k = 'A' + (c - 'a');  // GLFW's letter codes are ASCII capitals
     else throw std::invalid_argument(std::string("HeadlessGui::type: no key for '") + c + "'");
     key(k, true);

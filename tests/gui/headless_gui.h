@@ -43,7 +43,7 @@ class HeadlessGui {
   // A quick tap, all queued before one frame as `xdotool key ctrl+s` delivers it: the
   // modifiers down, the key down and up, the modifiers up.
   void tap(int glfw_key, bool ctrl = false, bool shift = false);
-  // Typing `text` (digits, '.', '-', letters), queued before one frame: for each
+  // Typing `text` (digits, letters, '.', '-', '_', '/'), queued before one frame: for each
   // character its key down, the character, its key up, as GLFW reports them.
   void type(std::string_view text);
   // Events queued and not yet taken by a frame.
