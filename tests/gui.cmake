@@ -10,6 +10,16 @@ if(TARGET pronk_gui)
     LIBS pronk_gui)
   pronk_add_test(test_gui_stress SOURCES gui/headless_gui.cpp gui/test_gui_stress.cpp LIBS pronk_gui)
   pronk_add_test(test_gui_plots_export SOURCES gui/headless_gui.cpp gui/test_gui_plots_export.cpp LIBS pronk_gui)
+  # A few thousand seeded random events on the real UI; gui_monkey_soak is its 10-minute
+  # soak with the optimizer running (run by hand, not by CTest).
+  pronk_add_test(test_gui_monkey SOURCES gui/headless_gui.cpp gui/monkey.cpp gui/test_gui_monkey.cpp LIBS pronk_gui
+                 TIMEOUT 600)
+  add_executable(gui_monkey_soak gui/headless_gui.cpp gui/monkey.cpp gui/monkey_soak.cpp)
+  target_link_libraries(gui_monkey_soak PRIVATE pronk_gui GTest::gtest)
+  target_include_directories(gui_monkey_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(gui_monkey_soak PRIVATE PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")
+  # Saving into a read-only folder or onto a full disk (tmpfs mounts: needs root).
+  pronk_add_test(test_gui_save_faults SOURCES gui/headless_gui.cpp gui/test_gui_save_faults.cpp LIBS pronk_gui)
 endif()
 if(TARGET pronk)
   pronk_add_test(test_gui_smoke SOURCES gui/test_gui_smoke.cpp LIBS pronk_render)
