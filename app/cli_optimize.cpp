@@ -381,7 +381,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--preset", opt->preset, "Start preset (presets/*.json)")->required();
   cmd->add_option("--free", opt->free, "Free parameter NAME or NAME=LOWER,UPPER (repeatable; replaces the preset's set)");
   cmd->add_option("--evals", opt->evals, "Roll-out budget (default: the preset's, else 1000)");
-  cmd->add_option("--threads", opt->threads, "Parallel roll-outs (default: all cores)");
+  cmd->add_option("--threads", opt->threads, "Parallel roll-outs (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--seed", opt->seed, "CMA-ES seed (default: the preset's)");
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per roll-out (default: the preset's)");
   cmd->add_option("--out", opt->out, "Where to write the best preset (default optimized.json)");

@@ -148,7 +148,7 @@ void add_stress_command(CLI::App& app) {
                                            "payload, sensor noise, actuator delay)");
   cmd->add_option("--preset", opt->preset, "Preset file (presets/*.json)")->required();
   cmd->add_flag("--json", opt->json, "Machine-readable output");
-  cmd->add_option("--threads", opt->threads, "Threads for the scenarios (default: all cores)");
+  cmd->add_option("--threads", opt->threads, "Threads for the scenarios (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--seeds", opt->seeds, "Sensor-noise seeds, one scenario each (default 5)");
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per scenario (default 10)");
   cmd->add_option("--only", opt->only, "Run only these scenarios (names as in the table; repeat or comma-separate)")

@@ -48,6 +48,10 @@ TEST(CliStress, BadInputIsOneClearError) {
   r = run_pronk("stress --preset " + preset("trot") + " --seconds 0");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--seconds"), std::string::npos) << r.err;
+  // A negative thread count is a usage error at once, not a run on the default.
+  r = run_pronk("stress --preset " + preset("trot") + " --threads -5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--threads: Value -5 not in range 0 to 1024"), std::string::npos) << r.err;
 }
 
 class FullyRobustPreset : public ::testing::TestWithParam<const char*> {};
