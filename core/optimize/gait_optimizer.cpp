@@ -89,7 +89,7 @@ GenerationReport GaitOptimizer::step() {
   const auto first_evaluation = static_cast<std::uint64_t>(cmaes_->evaluations()) + 1;
   for (std::size_t i = 0; i < xs.size(); ++i) setups.push_back(stage_setup(space_.apply(xs[i], start_), first_evaluation + i, stage_));
   std::vector<rollout::RolloutMetrics> metrics;
-  std::vector<double> robust(xs.size(), 0.0);
+  std::vector<double> robust(xs.size(), 0.0), feasibility(xs.size(), 0.0);
   if (robust_enabled()) {
     const CurriculumStage st = settings_.curriculum.empty() ? CurriculumStage{} : settings_.curriculum[stage_];
     const auto scenarios =
@@ -104,7 +104,8 @@ GenerationReport GaitOptimizer::step() {
         c[j] = rollout_cost(all[i * k + j], settings_.rollout_seconds, settings_.weights, settings_.targets).total;
         any_fell |= all[i * k + j].fell;
       }
-      robust[i] = robust_cost(c, settings_.scenarios.worst_weight);
+      feasibility[i] = feasibility_penalty(settings_.scenarios, all[i * k]);
+      robust[i] = robust_cost(c, settings_.scenarios.worst_weight) + feasibility[i];
       // The record shows the first scenario's roll-out (the nominal one by default), and
       // counts the candidate as fallen if any of its roll-outs fell.
       metrics.push_back(all[i * k]);
@@ -125,7 +126,8 @@ GenerationReport GaitOptimizer::step() {
     r.stage = stage_;
     r.cost = rollout_cost(metrics[i], settings_.rollout_seconds, settings_.weights, settings_.targets);
     if (robust_enabled()) {
-      r.cost.terms["robust_over_nominal"] = robust[i] - r.cost.total;
+      r.cost.terms["robust_over_nominal"] = robust[i] - feasibility[i] - r.cost.total;
+      r.cost.terms["nominal_feasibility"] = feasibility[i];
       r.cost.total = robust[i];
     }
     r.fell = metrics[i].fell;

@@ -86,4 +86,20 @@ double robust_cost(const std::vector<double>& costs, double worst_weight) {
   return mean + worst_weight * (worst - mean);
 }
 
+double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics& first) {
+  double shortfall = 0;
+  const double command = first.command_speed_mps;
+  if (s.nominal_speed_fraction > 0 && command >= 0.05)
+    shortfall += std::max(0.0, s.nominal_speed_fraction * command - first.mean_speed_mps);
+  if (s.nominal_apex_min_m > 0) {
+    const auto& apex = first.body_apex_per_stride_m;
+    // No stride measured (it fell at once): the whole height is missing.
+    double mean = 0;
+    for (double a : apex) mean += a;
+    mean = apex.empty() ? 0.0 : mean / static_cast<double>(apex.size());
+    shortfall += std::max(0.0, s.nominal_apex_min_m - mean);
+  }
+  return s.feasibility_weight * shortfall;
+}
+
 }  // namespace pronk::optimize

@@ -8,11 +8,19 @@
 // The cost is mean + worst_weight * (max - mean) over the scenarios: the mean keeps the
 // gait good on average, the worst-case term stops it trading one fall for many easy
 // roll-outs.
+//
+// A feasibility term keeps the gait a gait: without it, CMA-ES found that crouching and
+// shuffling in place (or walking backwards) survives more disturbances than walking, and
+// traded the gait for robustness (docs/results.md, session 3). The first roll-out of a
+// candidate (the nominal one by default) must reach a share of the commanded speed and a
+// mean body apex per stride; each metre per second or metre short costs
+// feasibility_weight, on the scale of a fall, so no amount of robustness pays for it.
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
 #include "param/scalar.h"
+#include "rollout/metrics.h"
 #include "rollout/scenario.h"
 
 namespace pronk::optimize {
@@ -33,6 +41,9 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   double step_height_m = 0.05;      // drawn in [0.5, 1] of this
   double plank_probability = 0.9;   // of a slippery plank (friction 0.2, 1 cm) across the path
   double worst_weight = 0.5;
+  double nominal_speed_fraction = 0;  // of the command speed the first roll-out must reach (0: no check)
+  double nominal_apex_min_m = 0;      // mean body apex per stride it must reach [m] (0: no check)
+  double feasibility_weight = 1000;   // cost per m/s and per m short of those
   bool operator==(const ScenarioSampling&) const = default;
 
   template <class Self, class F>
@@ -50,6 +61,9 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     f(std::string_view("step_height_m"), s.step_height_m, param::with_typical(closed(0.0, 0.2), 0.0, 0.08));
     f(std::string_view("plank_probability"), s.plank_probability, closed(0.0, 1.0));
     f(std::string_view("worst_weight"), s.worst_weight, closed(0.0, 1.0));
+    f(std::string_view("nominal_speed_fraction"), s.nominal_speed_fraction, closed(0.0, 1.0));
+    f(std::string_view("nominal_apex_min_m"), s.nominal_apex_min_m, param::with_typical(closed(0.0, 2.0), 0.0, 0.5));
+    f(std::string_view("feasibility_weight"), s.feasibility_weight, param::with_typical(closed(0.0, 1e6), 0.0, 2000.0));
   }
 };
 
@@ -62,5 +76,10 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
 
 // mean + worst_weight * (max - mean).
 double robust_cost(const std::vector<double>& costs, double worst_weight);
+
+// feasibility_weight * (speed shortfall [m/s] + apex shortfall [m]) of the first
+// roll-out; 0 when both checks are off or met. A command below 0.05 m/s (turning or
+// trotting in place) has no speed check.
+double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics& first);
 
 }  // namespace pronk::optimize

@@ -121,6 +121,39 @@ TEST(RobustSampling, SameScenariosForTheSameSeedAndGeneration) {
   EXPECT_DOUBLE_EQ(optimize::robust_cost({1.0, 2.0, 6.0}, 0.5), 3.0 + 0.5 * 3.0);
 }
 
+// The feasibility term: a gait that shuffles, walks backwards or crouches pays per m/s and
+// per metre short, a gait that walks as commanded pays nothing.
+TEST(RobustSampling, FeasibilityPenalisesShufflingAndCrouchingOnly) {
+  optimize::ScenarioSampling s;
+  rollout::RolloutMetrics walking;
+  walking.command_speed_mps = 0.4;
+  walking.mean_speed_mps = 0.38;
+  walking.body_apex_per_stride_m = {0.44, 0.46};
+  EXPECT_EQ(optimize::feasibility_penalty(s, walking), 0.0) << "off by default";
+  s.nominal_speed_fraction = 0.8;
+  s.nominal_apex_min_m = 0.40;
+  s.feasibility_weight = 1000;
+  EXPECT_EQ(optimize::feasibility_penalty(s, walking), 0.0);
+
+  rollout::RolloutMetrics shuffling = walking;
+  shuffling.mean_speed_mps = 0.02;
+  EXPECT_NEAR(optimize::feasibility_penalty(s, shuffling), 1000 * (0.32 - 0.02), 1e-9);
+  rollout::RolloutMetrics backwards = walking;
+  backwards.mean_speed_mps = -0.07;
+  EXPECT_NEAR(optimize::feasibility_penalty(s, backwards), 1000 * (0.32 + 0.07), 1e-9);
+  rollout::RolloutMetrics crouched = walking;
+  crouched.body_apex_per_stride_m = {0.30, 0.34};
+  EXPECT_NEAR(optimize::feasibility_penalty(s, crouched), 1000 * (0.40 - 0.32), 1e-9);
+  rollout::RolloutMetrics fell_at_once = walking;
+  fell_at_once.mean_speed_mps = 0;
+  fell_at_once.body_apex_per_stride_m.clear();
+  EXPECT_NEAR(optimize::feasibility_penalty(s, fell_at_once), 1000 * (0.32 + 0.40), 1e-9);
+  // Trotting in place has no speed to reach.
+  rollout::RolloutMetrics in_place = shuffling;
+  in_place.command_speed_mps = 0.0;
+  EXPECT_EQ(optimize::feasibility_penalty(s, in_place), 0.0);
+}
+
 // The GUI's Stress button watches and stops the suite through RunControl.
 TEST(StressSuite, ProgressCountsEveryRollOutInOrderAndLeavesTheReportAlone) {
   const rollout::StressOptions o{1.0, 1, 2};
