@@ -142,14 +142,8 @@ void GuiMonkey::click_named_control() {
   const auto ids = gui_.app().item_ids();
   if (ids.empty()) return click_anywhere();
   const std::string& id = ids[pick(int(ids.size()))];
-  const auto at = gui_.app().item_centre(id);
   log("click " + id);
-  move(*at);
-  frames(1);
-  button(true);
-  frames(1);
-  button(false);
-  frames(1 + pick(3));
+  click(id);
 }
 
 // A parameter's slider dragged, or Ctrl+clicked and typed into; or any number field
@@ -217,12 +211,7 @@ void GuiMonkey::open_preset() {
   const auto tab = gui_.app().item_centre("tab.presets");
   if (!tab) return click_anywhere();
   log("Presets tab");
-  move(*tab);
-  frames(1);
-  button(true);
-  frames(1);
-  button(false);
-  frames(2);
+  click("tab.presets");
   if (presets.empty()) return;
   const std::string id = presets[pick(int(presets.size()))];
   log("double-click " + id);
@@ -245,12 +234,7 @@ void GuiMonkey::answer_dialog() {
   if (answers.empty()) return click_anywhere();
   const std::string id = answers[pick(int(answers.size()))];
   log("answer " + id);
-  move(*gui_.app().item_centre(id));
-  frames(1);
-  button(true);
-  frames(1);
-  button(false);
-  frames(2);
+  click(id);
 }
 
 void GuiMonkey::click(const std::string& id) {
@@ -275,6 +259,20 @@ void GuiMonkey::use_optimizer() {
   click(id);
 }
 
+void GuiMonkey::drag_anywhere() {
+  log("drag anywhere");
+  drag(anywhere(), anywhere(), 2 + pick(8));
+}
+
+void GuiMonkey::wheel_anywhere() {
+  const ImVec2 p = anywhere();
+  log("wheel at " + std::to_string(int(p.x)) + "," + std::to_string(int(p.y)));
+  move(p);
+  gui_.wheel(uniform(-6.0f, 6.0f));
+  ++events_;
+  frames(1);
+}
+
 void GuiMonkey::settle(int limit) {
   for (int i = 0; i < limit && gui_.pending_input() > 0 && failure_.empty(); ++i) frames(1);
 }
@@ -289,46 +287,28 @@ bool GuiMonkey::step() {
     settle(400);
     return failure_.empty();
   }
-  const int roll = pick(100);
-  const char* kind = "";
-  if (roll < 14) {
-    kind = "click";
-    click_anywhere();
-  } else if (roll < 21) {
-    kind = "drag";
-    log("drag anywhere");
-    drag(anywhere(), anywhere(), 2 + pick(8));
-  } else if (roll < 40) {
-    kind = "gait drag";
-    drag_gait_diagram();
-  } else if (roll < 58) {
-    kind = "named control";
-    click_named_control();
-  } else if (roll < 74) {
-    kind = "slider";
-    use_slider();
-  } else if (roll < 81) {
-    kind = "undo/redo storm";
-    undo_redo_storm();
-  } else if (roll < 88) {
-    kind = "shortcut";
-    shortcuts();
-  } else if (roll < 93) {
-    kind = "optimizer";
-    use_optimizer();
-  } else if (roll < 97) {
-    kind = "wheel";
-    const ImVec2 p = anywhere();
-    log("wheel at " + std::to_string(int(p.x)) + "," + std::to_string(int(p.y)));
-    move(p);
-    gui_.wheel(uniform(-6.0f, 6.0f));
-    ++events_;
-    frames(1);
-  } else {
-    kind = "open preset";
-    open_preset();
+  // Each kind of action with its share of the rolls (out of 100).
+  struct Kind {
+    int share;
+    const char* name;
+    void (GuiMonkey::*act)();
+  };
+  static const Kind kKinds[] = {
+      {14, "click", &GuiMonkey::click_anywhere},    {7, "drag", &GuiMonkey::drag_anywhere},
+      {19, "gait drag", &GuiMonkey::drag_gait_diagram}, {18, "named control", &GuiMonkey::click_named_control},
+      {16, "slider", &GuiMonkey::use_slider},        {7, "undo/redo storm", &GuiMonkey::undo_redo_storm},
+      {7, "shortcut", &GuiMonkey::shortcuts},        {5, "optimizer", &GuiMonkey::use_optimizer},
+      {4, "wheel", &GuiMonkey::wheel_anywhere},      {3, "open preset", &GuiMonkey::open_preset},
+  };
+  int roll = pick(100);
+  const Kind* kind = &kKinds[0];
+  for (const Kind& k : kKinds) {
+    kind = &k;
+    if ((roll -= k.share) < 0) break;
   }
-  ++kinds_[kind];
+  (this->*kind->act)();
+  const char* name = kind->name;
+  ++kinds_[name];
   // The UI takes a key or button change a frame (InputQueue): let it catch up, so the
   // next action aims at what is on the screen, not at what will be in a hundred frames.
   settle(400);

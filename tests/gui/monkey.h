@@ -49,6 +49,8 @@ class GuiMonkey {
   ImVec2 anywhere();
 
   void click_anywhere();
+  void drag_anywhere();
+  void wheel_anywhere();
   void drag(ImVec2 from, ImVec2 to, int steps);
   void drag_gait_diagram();
   void click_named_control();
