@@ -94,12 +94,7 @@ void TraceRecorder::record(const Simulation& sim) {
     add3(s.feet[leg].position);
     add3(lp.foot_position);
   }
-  char buf[32];
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.6g", v[i]);
-    body_ += buf;
-    body_ += i + 1 < v.size() ? ',' : '\n';
-  }
+  values_.insert(values_.end(), v.begin(), v.end());
   ++rows_;
 }
 
@@ -109,7 +104,14 @@ std::string TraceRecorder::csv() const {
     out += columns_[i];
     out += i + 1 < columns_.size() ? ',' : '\n';
   }
-  return out + body_;
+  char buf[32];
+  const std::size_t n = columns_.size();
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.6g", values_[i]);
+    out += buf;
+    out += (i + 1) % n != 0 ? ',' : '\n';
+  }
+  return out;
 }
 
 void TraceRecorder::write(const std::filesystem::path& path) const { io::write_file_atomically(path, csv()); }

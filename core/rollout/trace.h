@@ -19,6 +19,9 @@ class TraceRecorder {
   void record(const Simulation& sim);
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
+  // Every row's values at full precision, row after row (rows() x columns().size()): what
+  // the Python module hands out as arrays. The CSV rounds them to 6 digits.
+  const std::vector<double>& values() const { return values_; }
   // The CSV text: a header line, then the rows.
   std::string csv() const;
   // Writes csv() atomically. Throws io::IoError naming the file.
@@ -26,7 +29,7 @@ class TraceRecorder {
 
  private:
   std::vector<std::string> columns_;
-  std::string body_;
+  std::vector<double> values_;
   std::size_t rows_ = 0;
 };
 
