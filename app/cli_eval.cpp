@@ -3,20 +3,17 @@
 // and pitch ranges, the measured footfalls of each leg against the APS pattern, flight,
 // peak joint speed and power (with the robot limits a gait exceeds), the cost terms of
 // eq. (3) and the real-time factor.
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "command/eval.h"
 #include "commands.h"
 #include "gait/classify.h"
 #include "io/atomic_file.h"
-#include "optimize/cost.h"
 #include "preset/preset.h"
-#include "rollout/metrics.h"
 #include "rollout/robot_limits.h"
 #include "rollout/trace.h"
 
@@ -30,53 +27,6 @@ struct EvalOptions {
   bool noise = false;
   std::string trace;
 };
-
-nlohmann::ordered_json metrics_json(const rollout::RolloutMetrics& m, const optimize::CostBreakdown& cost,
-                                    const std::vector<std::string>& limits) {
-  nlohmann::ordered_json j;
-  j["fell"] = m.fell;
-  j["fall_time_s"] = m.fell ? nlohmann::ordered_json(m.fall_time_s) : nlohmann::ordered_json(nullptr);
-  j["fall_reason"] = m.fall_reason;
-  j["seconds"] = m.seconds;
-  j["distance_m"] = m.distance_m;
-  j["mean_speed_mps"] = m.mean_speed_mps;
-  j["command_speed_mps"] = m.command_speed_mps;
-  j["steady_speed_mps"] = m.steady_speed_mps;
-  j["steady_command_mps"] = m.steady_command_mps;
-  j["body_height_m"] = {m.body_height_m[0], m.body_height_m[1]};
-  j["pitch_rad"] = {m.pitch_rad[0], m.pitch_rad[1]};
-  j["roll_rad"] = {m.roll_rad[0], m.roll_rad[1]};
-  j["flight_fraction"] = m.flight_fraction;
-  j["flight_fraction_zero_force"] = m.flight_fraction_zero_force;
-  j["planned_flight_fraction"] = m.planned_flight_fraction;
-  j["hop_height_m"] = m.hop_height_m;
-  j["foot_clearance_m"] = m.foot_clearance_m;
-  j["cost_of_transport"] = m.cost_of_transport;
-  j["estimator"] = {{"velocity_rms_mps", m.estimate_velocity_rms_mps},
-                    {"position_drift_m", m.estimate_position_drift_m},
-                    {"height_error_m", m.estimate_height_error_m},
-                    {"heading_error_rad", m.estimate_heading_error_rad}};
-  j["legs"] = nlohmann::ordered_json::object();
-  for (int leg = 0; leg < 4; ++leg) {
-    const auto& f = m.legs[leg];
-    j["legs"][model::kLegNames[leg]] = {{"duty_factor", f.duty_factor},
-                                        {"touchdown_lag", f.touchdown_lag},
-                                        {"planned_duty_factor", f.planned_duty_factor},
-                                        {"planned_touchdown_lag", f.planned_touchdown_lag},
-                                        {"touchdowns_s", f.touchdowns_s},
-                                        {"liftoffs_s", f.liftoffs_s}};
-  }
-  j["peak_joint_speed_radps"] = m.peak_joint_speed_radps;
-  j["peak_power_w"] = m.peak_power_w;
-  j["peak_torque_nm"] = m.peak_torque_nm;
-  j["controller_clamp_joint_s"] = m.effort.clamped_time_s;
-  j["hardware_limit_joint_s"] = m.effort.hardware_limited_time_s;
-  j["mean_stride_s"] = m.mean_stride_s;
-  j["limits_exceeded"] = limits;
-  j["cost"] = {{"total", cost.total}, {"terms", cost.terms}};
-  j["real_time_factor"] = m.real_time_factor;
-  return j;
-}
 
 void print_text(const std::string& source, const preset::Preset& p, const rollout::RolloutMetrics& m,
                 const optimize::CostBreakdown& cost, const std::vector<std::string>& limits) {
@@ -132,13 +82,14 @@ int run_eval(const EvalOptions& opt) {
     std::fprintf(stderr, "pronk eval: %s\n", e.what());
     return 1;
   }
-  if (!(opt.seconds > 0) || opt.seconds > 3600) {
-    std::fprintf(stderr, "pronk eval: --seconds is %g, expected a duration in (0, 3600]\n", opt.seconds);
+  command::EvalRequest request{opt.seconds, opt.noise, {}};
+  try {
+    command::check_eval_request(request);
+  } catch (const command::CommandError& e) {
+    std::fprintf(stderr, "pronk eval: %s\n", e.what());
     return 1;
   }
-  if (opt.noise) p.simulation.sensor = rollout::SensorNoise::robot_like();
   const model::RobotModel robot = model::RobotModel::load_default();
-  rollout::RolloutOptions ro{opt.seconds, true, {}};
   rollout::TraceRecorder trace;
   if (!opt.trace.empty()) {
     try {
@@ -147,9 +98,9 @@ int run_eval(const EvalOptions& opt) {
       std::fprintf(stderr, "pronk eval: --trace: %s\n", e.what());
       return 1;
     }
-    ro.on_step = [&trace](const rollout::Simulation& s) { trace.record(s); };
+    request.on_step = [&trace](const rollout::Simulation& s) { trace.record(s); };
   }
-  const rollout::RolloutResult r = rollout::run_rollout(robot, p.setup(), ro);
+  const command::Evaluation ev = command::evaluate(robot, p, request);
   if (!opt.trace.empty()) {
     try {
       trace.write(opt.trace);
@@ -158,17 +109,10 @@ int run_eval(const EvalOptions& opt) {
       return 1;
     }
   }
-  // The preset's own objective: what pronk optimize minimised for it.
-  const auto cost = optimize::rollout_cost(r.metrics, opt.seconds, p.optimization.weights, p.optimization.targets);
-  const auto limits = rollout::exceeded_limits(robot, r.metrics);
-  if (opt.json) {
-    auto j = metrics_json(r.metrics, cost, limits);
-    // A gait that needs more than the robot has (the paper's pace and gallop) says so.
-    j["simulation_only"] = p.description.find("simulation only") != std::string::npos;
-    std::cout << j.dump(2) << "\n";
-  }
+  if (opt.json)
+    std::cout << command::eval_json(ev).dump(2) << "\n";
   else
-    print_text(opt.preset, p, r.metrics, cost, limits);
+    print_text(opt.preset, p, ev.metrics, ev.cost, ev.limits);
   return 0;
 }
 

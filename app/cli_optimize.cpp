@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "command/optimize.h"
 #include "commands.h"
 #include "farm.h"
 #include "io/atomic_file.h"
@@ -91,15 +92,6 @@ struct OptimizeOptions {
   bool quiet = false;
 };
 
-std::string iso_date_utc() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 std::string duration(double s) {
   char buf[32];
   if (s >= 3600)
@@ -107,35 +99,6 @@ std::string duration(double s) {
   else
     std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
   return buf;
-}
-
-// "--free NAME" or "--free NAME=LO,HI": parsed into the preset's free set.
-bool parse_free(const std::string& arg, const optimize::ParamSpace& space, optimize::FreeParam& out,
-                std::string& error) {
-  const auto eq = arg.find('=');
-  out.name = arg.substr(0, eq);
-  if (!space.contains(out.name)) {
-    error = "--free " + out.name + " is not a parameter of the preset (names look like gait.duty_fore; see pronk optimize --list)";
-    return false;
-  }
-  const auto& e = space.entry(out.name);
-  out.lower = e.lower;
-  out.upper = e.upper;
-  if (eq == std::string::npos) return true;
-  const std::string bounds = arg.substr(eq + 1);
-  char* end = nullptr;
-  out.lower = std::strtod(bounds.c_str(), &end);
-  if (*end != ',') {
-    error = "--free " + arg + ": expected NAME=LOWER,UPPER";
-    return false;
-  }
-  const char* rest = end + 1;
-  out.upper = std::strtod(rest, &end);
-  if (end == rest || *end != '\0') {
-    error = "--free " + arg + ": expected NAME=LOWER,UPPER";
-    return false;
-  }
-  return true;
 }
 
 // The history CSV: one row per roll-out with every cost term and free parameter.
@@ -217,32 +180,11 @@ int run_optimize(const OptimizeOptions& opt) {
     std::fprintf(stderr, "pronk optimize: %s\n", e.what());
     return 1;
   }
-  optimize::OptimizationSettings settings = start.optimization;
-  {
-    const optimize::ParamSpace space(start.setup());
-    if (!opt.free.empty()) {
-      settings.free.clear();
-      for (const auto& arg : opt.free) {
-        optimize::FreeParam f;
-        std::string error;
-        if (!parse_free(arg, space, f, error)) {
-          std::fprintf(stderr, "pronk optimize: %s\n", error.c_str());
-          return 1;
-        }
-        settings.free.push_back(f);
-      }
-    }
-  }
-  if (settings.free.empty()) {
-    std::fprintf(stderr, "pronk optimize: %s has no free parameters: give --free NAME or an optimization.free section\n",
-                 opt.preset.c_str());
-    return 1;
-  }
-  if (opt.evals != 0) settings.evaluations = opt.evals;
-  if (opt.seed >= 0) settings.seed = static_cast<double>(opt.seed);
-  if (opt.seconds != 0) settings.rollout_seconds = opt.seconds;
-  if (auto errors = settings.validate(); !errors.empty()) {
-    std::fprintf(stderr, "pronk optimize: %s\n", param::join_messages(errors).c_str());
+  optimize::OptimizationSettings settings;
+  try {
+    settings = command::optimize_settings(start, opt.preset, {opt.free, opt.evals, opt.seed, opt.seconds});
+  } catch (const command::CommandError& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
     return 1;
   }
   const std::string out = opt.out.empty() ? "optimized.json" : opt.out;
@@ -337,12 +279,7 @@ int run_optimize(const OptimizeOptions& opt) {
   sigint.reset();
   sigterm.reset();
 
-  preset::Preset best = start;
-  best.set_setup(optimizer->best_setup());
-  best.optimization = settings;
-  best.description = "Optimized by pronk optimize from " + opt.preset + (start.description.empty() ? "" : ": " + start.description);
-  best.provenance = optimize::Provenance{opt.preset, optimizer->last_report().evaluations, optimizer->best_cost(),
-                                         start_cost, iso_date_utc(), PRONK_VERSION};
+  const preset::Preset best = command::best_preset(start, opt.preset, settings, *optimizer, start_cost, PRONK_VERSION);
   try {
     preset::save(best, out);
   } catch (const preset::PresetError& e) {

@@ -2,14 +2,13 @@
 // robustness suite (rollout/stress.h) on one preset: a table of the scenarios, whether
 // each survived, when and why it fell, speed against the command and the lowest base
 // height, and the score (scenarios survived / total).
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "command/stress.h"
 #include "commands.h"
 #include "farm.h"
 #include "preset/preset.h"
@@ -29,28 +28,6 @@ struct StressCliOptions {
   std::vector<std::string> only;
   std::string trace;
 };
-
-nlohmann::ordered_json report_json(const std::string& preset, const rollout::StressReport& r) {
-  nlohmann::ordered_json j;
-  j["preset"] = preset;
-  j["score"] = r.score;
-  j["survived"] = r.survived();
-  j["total"] = r.entries.size();
-  j["scenarios"] = nlohmann::ordered_json::array();
-  for (const auto& e : r.entries) {
-    nlohmann::ordered_json s;
-    s["name"] = e.name;
-    s["survived"] = e.survived;
-    s["fall_time_s"] = e.survived ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(e.fall_time_s);
-    s["fall_reason"] = e.fall_reason;
-    s["mean_speed_mps"] = e.mean_speed_mps;
-    s["command_speed_mps"] = e.command_speed_mps;
-    s["min_body_height_m"] = e.min_body_height_m;
-    if (e.has_obstacle) s["obstacle_reached"] = e.obstacle_reached;
-    j["scenarios"].push_back(s);
-  }
-  return j;
-}
 
 // `workers` ("3 ranks x 2 threads") only in an MPI job.
 void print_table(const std::string& preset, const rollout::StressReport& r, double seconds, const std::string& workers) {
@@ -101,23 +78,16 @@ int run_stress_cli(const StressCliOptions& o) {
     std::fprintf(stderr, "pronk stress: %s\n", e.what());
     return 1;
   }
-  if (!(o.seconds >= 1.0 && o.seconds <= 600.0)) {
-    std::fprintf(stderr, "pronk stress: --seconds is %g, expected a duration in [1, 600]\n", o.seconds);
-    return 1;
-  }
-  if (o.seeds < 0 || o.seeds > 1000) {
-    std::fprintf(stderr, "pronk stress: --seeds is %d, expected a count in [0, 1000]\n", o.seeds);
-    return 1;
-  }
-  const model::RobotModel robot = model::RobotModel::load_default();
   const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only, farm.get()};
   std::vector<rollout::Scenario> scenarios;
   try {
-    scenarios = rollout::stress_suite(p.setup(), options);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "pronk stress: --only: %s\n", e.what());
+    command::check_stress_options(options);
+    scenarios = command::stress_scenarios(p.setup(), options);
+  } catch (const command::CommandError& e) {
+    std::fprintf(stderr, "pronk stress: %s\n", e.what());
     return 1;
   }
+  const model::RobotModel robot = model::RobotModel::load_default();
   if (!o.trace.empty()) {
     if (scenarios.size() != 1) {
       std::fprintf(stderr, "pronk stress: --trace needs exactly one scenario (--only NAME), got %zu\n",
@@ -134,7 +104,7 @@ int run_stress_cli(const StressCliOptions& o) {
     return 1;
   }
   if (o.json)
-    std::cout << report_json(o.preset, r).dump(2) << "\n";
+    std::cout << command::stress_json(o.preset, r).dump(2) << "\n";
   else
     print_table(o.preset, r, o.seconds, farm ? farm->describe() : "");
   return 0;

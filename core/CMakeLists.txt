@@ -2,7 +2,7 @@
 # so that its dependencies are explicit (gait needs nothing, sim needs Bullet, ...).
 add_library(pronk_core INTERFACE)
 
-foreach(module io random model gait motion control actuate estimate sim rollout preset optimize)
+foreach(module io random model gait motion control actuate estimate sim rollout preset optimize command)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     target_link_libraries(pronk_core INTERFACE pronk_${module})
