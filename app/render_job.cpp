@@ -1,0 +1,289 @@
+#include "render_job.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "command/error.h"
+#include "gait/classify.h"
+#include "model/robot_model.h"
+#include "render/atomic_file.h"
+#include "render/camera.h"
+#include "render/contact_sheet.h"
+#include "render/gl_loader.h"
+#include "render/offscreen_context.h"
+#include "render/overlay_renderer.h"
+#include "render/scene_from_state.h"
+#include "render/scene_renderer.h"
+#include "render/video_writer.h"
+#include "preset/preset.h"
+#include "render_source.h"
+
+namespace pronk::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// CPU time of every thread of the process (llvmpipe's and x264's included) [s].
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+[[noreturn]] void fail(const std::string& message) { throw command::CommandError(message); }
+
+// A preset file, or the name of one in presets/ of the source tree ("trot").
+std::optional<preset::Preset> load_preset(const std::string& arg, std::string& error) {
+  fs::path path(arg);
+  std::error_code ec;
+  if (!fs::exists(path, ec) && path.extension().empty() && !path.has_parent_path())
+    path = fs::path(PRONK_SOURCE_DIR) / "presets" / (arg + ".json");
+  if (!fs::is_regular_file(path, ec)) {
+    error = "unknown preset " + arg + ": no file " + path.string();
+    return std::nullopt;
+  }
+  try {
+    preset::Preset p = preset::load(path);
+    if (p.name.empty()) p.name = path.stem().string();
+    return p;
+  } catch (const preset::PresetError& e) {
+    error = e.what();
+  } catch (const std::exception& e) {
+    error = "cannot read preset " + path.string() + ": " + e.what();
+  }
+  return std::nullopt;
+}
+
+bool parse_size(const std::string& text, int& w, int& h) {
+  char x = 0;
+  char rest = 0;
+  return std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X');
+}
+
+bool has_extension(const std::string& path, const char* ext) {
+  std::string e = fs::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ext;
+}
+
+}  // namespace
+
+RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop, const preset::Preset* loaded) {
+  // Everything the user typed is checked before the first frame, so mistakes cost nothing.
+  std::string error;
+  std::optional<preset::Preset> preset;
+  if (loaded) {
+    preset = *loaded;
+  } else {
+    preset = load_preset(opt.preset, error);
+    if (!preset) fail(error);
+  }
+  int width = 0, height = 0;
+  constexpr int kMinSize = 32;
+  if (!parse_size(opt.size, width, height))
+    fail("--size " + opt.size + " is not WIDTHxHEIGHT in pixels, e.g. 1280x720");
+  if (width < kMinSize || height < kMinSize || width > render::OffscreenContext::kMaxSize ||
+      height > render::OffscreenContext::kMaxSize)
+    fail("--size " + opt.size + " is outside " + std::to_string(kMinSize) + ".." +
+                std::to_string(render::OffscreenContext::kMaxSize) + " pixels per side");
+  if (!opt.out.empty() && (width % 2 || height % 2))
+    fail("--size " + opt.size + " must be even in both directions for an H.264 (yuv420p) video");
+  if (!(opt.seconds > 0 && opt.seconds <= 3600)) fail("--seconds must be in (0, 3600]");
+  if (opt.fps < 1 || opt.fps > 240) fail("--fps must be in 1..240");
+  const auto view = render::parse_camera_view(opt.camera);
+  if (!view)
+    fail("--camera " + opt.camera +
+                " is neither a view (three-quarter, side, front, top) nor DIST,AZ,EL with distance 0.3..50 m and "
+                "elevation 0..89 degrees");
+  if (opt.out.empty() && opt.snapshot.empty() && opt.contact_sheet.empty())
+    fail("nothing to write: give --out F.mp4, --snapshot F.png or --contact-sheet F.png");
+  if (!opt.out.empty() && !has_extension(opt.out, ".mp4")) fail("--out " + opt.out + " must end in .mp4");
+  if (!opt.snapshot.empty() && !has_extension(opt.snapshot, ".png"))
+    fail("--snapshot " + opt.snapshot + " must end in .png");
+  if (!opt.contact_sheet.empty() && !has_extension(opt.contact_sheet, ".png"))
+    fail("--contact-sheet " + opt.contact_sheet + " must end in .png");
+  std::error_code ec;
+  for (const auto& [a, b] : {std::pair{&opt.out, &opt.snapshot}, {&opt.out, &opt.contact_sheet},
+                             {&opt.snapshot, &opt.contact_sheet}})
+    if (!a->empty() && !b->empty() && fs::weakly_canonical(*a, ec) == fs::weakly_canonical(*b, ec))
+      fail("two outputs name the same file " + *a);
+  for (const std::string* p : {&opt.out, &opt.snapshot, &opt.contact_sheet}) {
+    if (p->empty()) continue;
+    try {
+      render::check_writable(*p);
+    } catch (const render::RenderError& e) {
+      fail(e.what());
+    }
+  }
+  const int frames = std::max(1, static_cast<int>(std::lround(opt.seconds * opt.fps)));
+  int snapshot_frame = frames - 1;
+  if (opt.snapshot_time_s) {
+    if (!(*opt.snapshot_time_s >= 0 && *opt.snapshot_time_s <= opt.seconds))
+      fail("--snapshot-time must be within 0.." + std::to_string(opt.seconds) + " s of the run");
+    snapshot_frame = std::min(frames - 1, static_cast<int>(std::lround(*opt.snapshot_time_s * opt.fps)));
+  }
+  if (opt.sheet_frames < 1 || opt.sheet_frames > 100) fail("--sheet-frames must be in 1..100");
+  if (opt.sheet_columns < 1 || opt.sheet_columns > 20) fail("--sheet-columns must be in 1..20");
+  if (opt.msaa < 0 || opt.msaa > 16) fail("--msaa must be in 0..16");
+  if (opt.snapshot_msaa < 0 || opt.snapshot_msaa > 16) fail("--snapshot-msaa must be in 0..16");
+  if (opt.crf < 0 || opt.crf > 51) fail("--crf must be in 0..51");
+  static const char* const kX264Presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                             "medium",    "slow",      "slower",   "veryslow"};
+  if (std::find(std::begin(kX264Presets), std::end(kX264Presets), opt.x264_preset) == std::end(kX264Presets))
+    fail("--x264 " + opt.x264_preset + " is not an x264 preset (ultrafast, superfast, veryfast, ..., veryslow)");
+
+  model::RobotModel robot;
+  try {
+    robot = model::RobotModel::load_default();
+  } catch (const model::ModelError& e) {
+    fail(e.what());
+  }
+
+
+  // The encoder has a thread of its own; llvmpipe gets the other cores unless told
+  // otherwise (on 2 cores this halves its threading overhead, measured in docs/results.md).
+  if (!std::getenv("LP_NUM_THREADS")) {
+    const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+    setenv("LP_NUM_THREADS", std::to_string(cores - 1).c_str(), 0);
+  }
+  RenderSummary summary;
+  summary.frames = frames;
+  summary.width = width;
+  summary.height = height;
+  summary.snapshot_frame = opt.snapshot.empty() ? -1 : snapshot_frame;
+  try {
+    render::OffscreenContext context(width, height);
+    render::RenderSettings settings;
+    settings.shadows = !opt.no_shadows;
+    settings.msaa_samples = opt.msaa;
+    render::SceneRenderer renderer(settings);
+    std::unique_ptr<render::OverlayRenderer> overlay;
+    if (!opt.no_overlay) overlay = std::make_unique<render::OverlayRenderer>(height);
+    std::unique_ptr<render::VideoWriter> video;
+    if (!opt.out.empty()) {
+      render::VideoSettings vs;
+      vs.width = width;
+      vs.height = height;
+      vs.fps = opt.fps;
+      vs.crf = opt.crf;
+      vs.preset = opt.x264_preset;
+      video = std::make_unique<render::VideoWriter>(opt.out, vs);
+    }
+    std::unique_ptr<StateSource> source = make_state_source(robot, *preset, opt.standing);
+    const gait::ApsParams& aps = preset->gait;
+    const std::string gait_label(gait::class_label(gait::classify(aps)));
+    // "static_walk · static walk (lateral sequence)"; just "trot" where the two agree.
+    std::string plain_name = preset->name;
+    std::replace(plain_name.begin(), plain_name.end(), '_', ' ');
+    const std::string title = plain_name == gait_label ? preset->name : preset->name + "  \u00b7  " + gait_label;
+    if (!opt.quiet)
+      std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s\n", preset->name.c_str(),
+                   gait_label.c_str(), source->description().c_str(), frames, width, height, opt.fps,
+                   render::gl_renderer_string().c_str());
+
+    render::FollowCamera camera(*view);
+    render::SceneOptions scene_options;
+    scene_options.force_arrows = opt.forces;
+    scene_options.foot_trails = opt.trails;
+    render::FootTrails trails(scene_options.trail_seconds);
+    render::ContactStrip strip;
+    const std::vector<int> picks =
+        opt.contact_sheet.empty() ? std::vector<int>{} : render::contact_sheet_picks(frames, opt.sheet_frames);
+    std::vector<render::Image> sheet_tiles;
+    render::Image frame, snapshot;
+    double sim_s = 0;
+    const auto start = Clock::now();
+    const double cpu_start = process_cpu_s();
+    auto last_report = start;
+    std::size_t next_pick = 0;
+    for (int i = 0; i < frames; ++i) {
+      if (stop) throw render::RenderError("interrupted; no output was written");
+      const double t = double(i) / opt.fps;
+      const auto t0 = Clock::now();
+      const SourceFrame f = source->advance_to(t);
+      const sim::RobotState& state = *f.state;
+      trails.add(state);
+      std::array<bool, gait::kNumLegs> contact{};
+      for (int leg = 0; leg < gait::kNumLegs; ++leg) contact[leg] = state.feet[leg].contact;
+      strip.add(aps, f.gait, contact);
+      const auto t1 = Clock::now();
+
+      const render::Scene scene = render::scene_from_state(robot, state, source->terrain(), scene_options, &trails);
+      const render::Camera cam = camera.update(state.base_pose.translation(), 1.0 / opt.fps);
+      render::OverlayInfo info;
+      info.title = title;
+      info.subtitle = source->description();
+      if (f.fell) info.subtitle += "; fell";
+      info.time_s = t;
+      // Rounded to the centimetre per second shown, so that a standing robot reads 0.00.
+      info.speed_mps = std::round(state.base_linear_velocity.x() * 100.0) / 100.0 + 0.0;
+      info.aps = aps;
+      info.gait = f.gait;
+      info.strip = &strip;
+      auto draw_frame = [&](render::Image& out) {
+        renderer.render(scene, cam, width, height);
+        if (overlay) overlay->draw(info, width, height);
+        context.read_pixels(out);
+      };
+      // The snapshot is one picture, not a stream: it gets its own multisampled render.
+      if (i == snapshot_frame && !opt.snapshot.empty()) {
+        renderer.set_msaa_samples(opt.snapshot_msaa);
+        draw_frame(snapshot);
+        renderer.set_msaa_samples(opt.msaa);
+      }
+      draw_frame(frame);
+      if (video) video->add_frame(frame);
+      const auto t3 = Clock::now();
+      if (next_pick < picks.size() && picks[next_pick] == i) {
+        sheet_tiles.push_back(render::downscale(frame, opt.sheet_tile_width));
+        ++next_pick;
+      }
+      sim_s += std::chrono::duration<double>(t1 - t0).count();
+      if (!opt.quiet && (std::chrono::duration<double>(t3 - last_report).count() > 1.0 || i + 1 == frames)) {
+        last_report = t3;
+        const double wall = std::chrono::duration<double>(t3 - start).count();
+        std::fprintf(stderr, "pronk render: frame %d/%d (%3.0f%%), %.1f frames/s\n", i + 1, frames,
+                     100.0 * (i + 1) / frames, (i + 1) / wall);
+      }
+    }
+    if (video) video->finish();
+    if (!opt.snapshot.empty()) render::write_png(snapshot, opt.snapshot);
+    if (!opt.contact_sheet.empty())
+      render::write_png(render::contact_sheet(sheet_tiles, opt.sheet_columns, opt.sheet_tile_width), opt.contact_sheet);
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    summary.wall_s = wall;
+    summary.simulation_s = sim_s;
+    if (!opt.quiet) {
+      if (video) std::printf("wrote %s: %d frames %dx%d at %d fps\n", opt.out.c_str(), frames, width, height, opt.fps);
+      if (!opt.snapshot.empty()) std::printf("wrote %s: frame %d (t = %.2f s)\n", opt.snapshot.c_str(), snapshot_frame,
+                                             double(snapshot_frame) / opt.fps);
+      if (!opt.contact_sheet.empty())
+        std::printf("wrote %s: %zu frames\n", opt.contact_sheet.c_str(), sheet_tiles.size());
+      // Encoding overlaps rendering on its own thread, so the throughput of the two is the
+      // wall time without the simulation's share.
+      const double cpu_ms = (process_cpu_s() - cpu_start) * 1e3 / frames;
+      std::printf("%d frames in %.2f s (%.1f frames/s); render%s %.1f frames/s without the simulation's %.2f s; "
+                  "CPU %.1f ms per frame\n",
+                  frames, wall, frames / wall, video ? " + encode" : "", frames / std::max(wall - sim_s, 1e-9), sim_s,
+                  cpu_ms);
+    }
+  } catch (const render::RenderError& e) {
+    fail(e.what());
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  return summary;
+}
+
+}  // namespace pronk::app

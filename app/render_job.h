@@ -1,0 +1,45 @@
+#pragma once
+// What `pronk render` does once its options are parsed: check them all, then roll the
+// preset out (or stand the robot) and write the video, snapshot and contact sheet through
+// OSMesa. The CLI (cli_render.cpp) and the Python module's pronk.render() both call
+// run_render, so they accept the same options with the same messages.
+#include <atomic>
+#include <optional>
+#include <string>
+
+#include "preset/preset.h"
+
+namespace pronk::app {
+
+struct RenderOptions {
+  std::string preset;
+  double seconds = 5.0;
+  std::string out, snapshot, contact_sheet;
+  std::string size = "1280x720";
+  int fps = 30;
+  std::string camera = "three-quarter";
+  std::optional<double> snapshot_time_s;
+  int sheet_frames = 12, sheet_columns = 4, sheet_tile_width = 320;
+  bool no_shadows = false, no_overlay = false, forces = false, trails = false, quiet = false, standing = false;
+  int msaa = 0, snapshot_msaa = 4, crf = 20;
+  std::string x264_preset = "veryfast";
+};
+
+// What was written.
+struct RenderSummary {
+  int frames = 0;
+  int width = 0, height = 0;
+  int snapshot_frame = -1;     // -1: no snapshot
+  double wall_s = 0.0;         // rendering, encoding and simulating
+  double simulation_s = 0.0;   // of which simulating
+};
+
+// Throws command::CommandError with the message the CLI prints after "pronk render: ".
+// `stop` set (Ctrl-C) ends the run between frames without any output file. Progress goes
+// to stderr and a summary to stdout unless opt.quiet. `loaded`, if given, is rendered
+// instead of the file opt.preset (the Python module's edited presets; opt.preset then
+// only names it).
+RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop,
+                         const preset::Preset* loaded = nullptr);
+
+}  // namespace pronk::app
