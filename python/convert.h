@@ -1,0 +1,22 @@
+#pragma once
+// What the module hands to Python: a --json document as the dict json.loads makes of the
+// CLI's output (so the two are equal by construction), and the robot everything rolls out.
+#include <nlohmann/json.hpp>
+#include <pybind11/pybind11.h>
+
+#include "model/robot_model.h"
+#include "preset_object.h"
+
+namespace pronk::python {
+
+inline pybind11::object to_python(const nlohmann::ordered_json& j) {
+  return pybind11::module_::import("json").attr("loads")(j.dump());
+}
+
+// The shipped StarlETH model, loaded on first use (with the GIL held, so once).
+const model::RobotModel& robot();
+
+// A pronk.Preset, or the path of a preset file (str or os.PathLike) loaded as the CLI does.
+PresetObject as_preset(const pybind11::handle& preset_or_path);
+
+}  // namespace pronk::python
