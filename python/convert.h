@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
 
+#include <string>
+
 #include "model/robot_model.h"
 #include "preset_object.h"
 
@@ -15,6 +17,12 @@ inline pybind11::object to_python(const nlohmann::ordered_json& j) {
 
 // The shipped StarlETH model, loaded on first use (with the GIL held, so once).
 const model::RobotModel& robot();
+
+// A file name given as str or os.PathLike (pathlib.Path); anything else raises TypeError,
+// as open() would.
+inline std::string path_string(const pybind11::handle& path) {
+  return pybind11::str(pybind11::module_::import("os").attr("fspath")(path));
+}
 
 // A pronk.Preset, or the path of a preset file (str or os.PathLike) loaded as the CLI does.
 PresetObject as_preset(const pybind11::handle& preset_or_path);

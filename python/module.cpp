@@ -25,7 +25,7 @@ const model::RobotModel& robot() {
 
 PresetObject as_preset(const py::handle& preset_or_path) {
   if (py::isinstance<PresetObject>(preset_or_path)) return preset_or_path.cast<PresetObject>();
-  return load_preset(py::str(preset_or_path));
+  return load_preset(path_string(preset_or_path));
 }
 
 }  // namespace pronk::python

@@ -3,9 +3,9 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <optional>
 #include <type_traits>
 
+#include "convert.h"
 #include "errors.h"
 
 namespace py = pybind11;
@@ -113,8 +113,7 @@ void register_preset(py::module_& m) {
            "Raises pronk.Error listing every range and cross-field problem, as loading the file would.")
       .def("save",
            [](const PresetObject& p, const py::object& path) {
-             const std::string s = py::str(path);
-             preset::save(p.preset, s);
+             preset::save(p.preset, path_string(path));
            },
            py::arg("path"), "Writes the preset file atomically (a temporary file, then a rename).")
       .def("copy", [](const PresetObject& p) { return p; })
@@ -133,7 +132,7 @@ void register_preset(py::module_& m) {
       });
 
   m.def(
-      "load_preset", [](const py::object& path) { return load_preset(py::str(path)); }, py::arg("path"),
+      "load_preset", [](const py::object& path) { return load_preset(path_string(path)); }, py::arg("path"),
       "Reads and validates a preset file (presets/*.json); raises pronk.Error with the CLI's message.");
 }
 

@@ -16,7 +16,7 @@ namespace py = pybind11;
 namespace pronk::python {
 namespace {
 
-std::string path_or_empty(const py::object& p) { return p.is_none() ? std::string() : std::string(py::str(p)); }
+std::string path_or_empty(const py::object& p) { return p.is_none() ? std::string() : path_string(p); }
 
 py::dict render(const py::handle& preset_or_path, const py::object& out, const py::object& snapshot,
                 const py::object& contact_sheet, double seconds, const std::string& size, int fps,

@@ -77,3 +77,13 @@ def test_ranges(pronk):
     r = p.range("gait.duty_fore")
     assert r["lower"] == 0.0 and r["upper"] == 1.0 and r["lower_open"] and not r["upper_open"]
     assert r["text"] == "(0, 1]"
+
+
+def test_paths_are_str_or_pathlike(pronk, tmp_path):
+    p = pronk.load_preset(str(PRESETS / "trot.json"))
+    assert pronk.load_preset(PRESETS / "trot.json") == p
+    p.save(tmp_path / "a.json")
+    p.save(str(tmp_path / "b.json"))
+    assert (tmp_path / "a.json").read_text() == (tmp_path / "b.json").read_text() == p.to_json()
+    with pytest.raises(TypeError):
+        pronk.load_preset(42)
