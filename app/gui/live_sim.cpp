@@ -59,7 +59,7 @@ void LiveSim::single_step() {
   for (int i = 0; i < steps; ++i) physics_step();
 }
 
-void LiveSim::rebuild(const std::vector<sim::TerrainBox>& terrain) {
+void LiveSim::rebuild(std::vector<sim::TerrainBox> terrain) {
   const rollout::Setup setup = sim_->setup();
   sim_ = std::make_unique<rollout::Simulation>(model_, setup);
   for (const auto& box : terrain) sim_->world().add_terrain_box(box);

@@ -74,7 +74,8 @@ class LiveSim {
 
  private:
   void physics_step();
-  void rebuild(const std::vector<sim::TerrainBox>& terrain);
+  // By value: reset() passes the old world's own terrain, which the rebuild destroys.
+  void rebuild(std::vector<sim::TerrainBox> terrain);
   Eigen::Vector3d ahead(double distance_m) const;
 
   const model::RobotModel& model_;
