@@ -224,7 +224,7 @@ int run_render(const RenderOptions& opt) {
     scene_options.force_arrows = opt.forces;
     scene_options.foot_trails = opt.trails;
     render::FootTrails trails(scene_options.trail_seconds);
-    render::ContactStrip strip;
+    gait::ContactStrip strip;
     const std::vector<int> picks =
         opt.contact_sheet.empty() ? std::vector<int>{} : render::contact_sheet_picks(frames, opt.sheet_frames);
     std::vector<render::Image> sheet_tiles;

@@ -37,34 +37,6 @@ void fill_span(ImDrawList* draw, const GaitDiagramLayout& l, double a, double le
 
 }  // namespace
 
-double diagram_position(const gait::ApsParams& aps, const gait::GaitState& g, int leg) {
-  if (gait::is_fore(leg)) return gait::wrap01(g.fore_phase);
-  // LH touches down PL * D_f after LF, which is where its bar starts on the hind axis.
-  return gait::wrap01(g.hind_phase + aps.lag_pair * aps.cycle_fore_s / aps.cycle_hind_s);
-}
-
-void ContactStrip::add(const gait::ApsParams& aps, const gait::GaitState& g,
-                       const std::array<bool, gait::kNumLegs>& contact) {
-  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
-    auto& s = samples_[leg];
-    const double pos = diagram_position(aps, g, leg);
-    const double advance = s.empty() ? 0.0 : gait::wrap01(pos - s.back().position);
-    s.push_back({pos, advance, contact[leg]});
-    covered_[leg] += advance;
-    // Keep just under one cycle so the oldest measurements never overdraw the newest.
-    while (s.size() > 1 && covered_[leg] > 0.985) {
-      s.pop_front();
-      covered_[leg] -= s.front().advance;
-      s.front().advance = 0.0;
-    }
-  }
-}
-
-void ContactStrip::clear() {
-  for (auto& s : samples_) s.clear();
-  covered_.fill(0.0);
-}
-
 GaitDiagramLayout gait_diagram_layout(float x, float y, float width, float height) {
   GaitDiagramLayout l;
   l.x = x;
@@ -90,7 +62,7 @@ GaitDiagramLayout gait_diagram_layout(float x, float y, float width, float heigh
 }
 
 void draw_gait_diagram(ImDrawList* draw, const GaitDiagramLayout& l, const gait::ApsParams& aps,
-                       const gait::GaitState& g, const ContactStrip* strip) {
+                       const gait::GaitState& g, const gait::ContactStrip* strip) {
   const float s = l.scale;
   ImFont* font = ImGui::GetFont();
   const float text = 15.0f * s;
@@ -119,7 +91,7 @@ void draw_gait_diagram(ImDrawList* draw, const GaitDiagramLayout& l, const gait:
           fill_span(draw, l, samples[i].position, samples[i + 1].advance, my0, my1, rgba(c, 0.8f));
     }
     // The cursor: where this row's clock is now.
-    const float cx = snap(l.column(diagram_position(aps, g, leg)));
+    const float cx = snap(l.column(gait::diagram_position(aps, g, leg)));
     draw->AddRectFilled(ImVec2(cx - 1, py0 - 2 * s), ImVec2(cx + 1, l.measured_y1[leg] + 2 * s),
                         IM_COL32(255, 255, 255, 230));
   }

@@ -2,42 +2,17 @@
 // The APS gait diagram as ImGui draws it, in the GUI's windows and in the video overlay:
 // per leg (LF, RF, LH, RH, top to bottom) the planned stance bars over one cycle, and
 // under each the measured contacts as a strip that a cursor rewrites as time goes by (the
-// last cycle of measurements, newest just behind the cursor).
+// last cycle of measurements, newest just behind the cursor; gait/contact_strip.h).
 #include <array>
-#include <deque>
 
 #include "gait/aps.h"
+#include "gait/contact_strip.h"
 #include "gait/legs.h"
 #include "gait/schedule.h"
 
 struct ImDrawList;
 
 namespace pronk::render {
-
-// Where on a leg's row (fraction of the cycle axis, [0, 1)) the gait is now. The axis is
-// the one gait::stance_intervals uses: LF's touch-down at 0 for every row, the hind rows
-// in hind cycles.
-double diagram_position(const gait::ApsParams& aps, const gait::GaitState& gait, int leg);
-
-// Measured contacts against the diagram's axis, over the last cycle of each row.
-class ContactStrip {
- public:
-  // Records the feet's measured contact at this moment of the gait.
-  void add(const gait::ApsParams& aps, const gait::GaitState& gait, const std::array<bool, gait::kNumLegs>& contact);
-  void clear();
-
-  struct Sample {
-    double position;     // diagram_position at the sample
-    double advance;      // cycle fraction since the previous sample (0 for the oldest)
-    bool contact;
-  };
-  // Oldest first; spans at most one cycle of the row.
-  const std::deque<Sample>& samples(int leg) const { return samples_[leg]; }
-
- private:
-  std::array<std::deque<Sample>, gait::kNumLegs> samples_;
-  std::array<double, gait::kNumLegs> covered_{};  // sum of the advances of each row's samples
-};
 
 // Pixel layout of a diagram of a given size; rows top to bottom LF, RF, LH, RH.
 struct GaitDiagramLayout {
@@ -55,6 +30,6 @@ GaitDiagramLayout gait_diagram_layout(float x, float y, float width, float heigh
 
 // Draws the panel of `layout` into `draw`. `strip` may be null (no measured rows drawn).
 void draw_gait_diagram(ImDrawList* draw, const GaitDiagramLayout& layout, const gait::ApsParams& aps,
-                       const gait::GaitState& gait, const ContactStrip* strip);
+                       const gait::GaitState& gait, const gait::ContactStrip* strip);
 
 }  // namespace pronk::render

@@ -18,7 +18,7 @@ struct OverlayInfo {
   double speed_mps = 0.0;       // forward speed of the base
   gait::ApsParams aps;          // the planned gait
   gait::GaitState gait;         // the gait's clocks now
-  const ContactStrip* strip = nullptr;  // measured contacts; null: none drawn
+  const gait::ContactStrip* strip = nullptr;  // measured contacts; null: none drawn
   bool diagram = true;
 };
 

@@ -1,11 +1,15 @@
+# The GUI's window-free logic (pronk_gui_logic).
+if(TARGET pronk_gui_logic)
+  pronk_add_test(test_gui_logic
+    SOURCES gui/test_gait_drag.cpp gui/test_edit_history.cpp gui/test_live_sim.cpp gui/test_optimizer_runner.cpp
+    LIBS pronk_gui_logic)
+endif()
 # GUI tests (not UNIT: they need pronk_render's OSMesa and the GUI library). The headless
 # ones drive the real ImGui UI in an OSMesa context; the smoke test opens the real window
 # under Xvfb.
 if(TARGET pronk_gui)
-  pronk_add_test(test_gui_logic
-    SOURCES gui/test_gait_drag.cpp gui/test_edit_history.cpp gui/test_live_sim.cpp gui/test_optimizer_runner.cpp
-            gui/test_input_queue.cpp
-    LIBS pronk_gui)
+  # The input queue itself is window-free, but the test also feeds a frame into ImGui.
+  pronk_add_test(test_gui_input SOURCES gui/test_input_queue.cpp LIBS pronk_gui)
   pronk_add_test(test_gui_headless SOURCES gui/headless_gui.cpp gui/test_gui_headless.cpp gui/test_gui_fast_input.cpp
     LIBS pronk_gui)
   pronk_add_test(test_gui_stress SOURCES gui/headless_gui.cpp gui/test_gui_stress.cpp LIBS pronk_gui)

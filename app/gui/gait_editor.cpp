@@ -120,7 +120,7 @@ std::optional<DragTarget> GaitEditor::hit(const gait::ApsParams& aps, float x, f
   return std::nullopt;
 }
 
-bool GaitEditor::draw(gait::ApsParams& aps, const gait::GaitState& now, const render::ContactStrip* strip,
+bool GaitEditor::draw(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip,
                       float height) {
   const float fs = ImGui::GetFontSize();
   const float avail = ImGui::GetContentRegionAvail().x;
@@ -137,7 +137,7 @@ bool GaitEditor::draw(gait::ApsParams& aps, const gait::GaitState& now, const re
   return changed;
 }
 
-bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const render::ContactStrip* strip,
+bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip,
                               float width, float height) {
   bool changed = false;
   const float fs = ImGui::GetFontSize();
@@ -257,7 +257,7 @@ bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, 
         i = j;
       }
     }
-    const float cx = std::floor(l.column(gait::wrap01(render::diagram_position(aps, now, leg) + ro)) + 0.5f);
+    const float cx = std::floor(l.column(gait::wrap01(gait::diagram_position(aps, now, leg) + ro)) + 0.5f);
     draw->AddRectFilled(ImVec2(cx - 1, py0 - 2), ImVec2(cx + 1, l.measured_y1[leg] + 2), IM_COL32(255, 255, 255, 220));
   }
   // Cycle handles: grab and drag right to lengthen the cycle.

@@ -25,7 +25,7 @@ class GaitEditor {
  public:
   // Draws the editor into the current ImGui window, `height` pixels tall and the window's
   // remaining width. Edits `aps` in place; returns true if it changed this frame.
-  bool draw(gait::ApsParams& aps, const gait::GaitState& now, const render::ContactStrip* strip, float height);
+  bool draw(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip, float height);
 
   bool dragging() const { return drag_.has_value(); }
   std::optional<DragTarget> drag_target() const;
@@ -55,7 +55,7 @@ class GaitEditor {
   };
   double row_origin(const gait::ApsParams& aps, int leg) const;
   double row_position(const gait::ApsParams& aps, int leg, float x) const;  // inverse of screen_x
-  bool draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const render::ContactStrip* strip, float width,
+  bool draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip, float width,
                     float height);
   bool draw_fields(gait::ApsParams& aps);
   std::optional<DragTarget> hit(const gait::ApsParams& aps, float x, float y) const;

@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "model/robot_model.h"
-#include "render/gait_diagram.h"
+#include "gait/contact_strip.h"
 #include "rollout/setup.h"
 #include "rollout/simulation.h"
 #include "gui/signal_history.h"
@@ -68,7 +68,7 @@ class LiveSim {
   int max_steps_per_frame() const { return max_steps_; }
   void set_max_steps_per_frame(int n) { max_steps_ = n < 1 ? 1 : n; }
 
-  const render::ContactStrip& contact_strip() const { return strip_; }
+  const gait::ContactStrip& contact_strip() const { return strip_; }
   const SignalHistory& signals() const { return signals_; }
   gait::GaitState gait_state() const;
 
@@ -88,7 +88,7 @@ class LiveSim {
   Eigen::Vector3d push_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d timed_push_ = Eigen::Vector3d::Zero();
   double timed_push_until_s_ = -1.0;
-  render::ContactStrip strip_;
+  gait::ContactStrip strip_;
   SignalHistory signals_;
   int resets_ = 0;
   // Real-time factor over a sliding window of frames: (wall dt, simulated dt).

@@ -4,6 +4,7 @@ add_library(pronk_gait STATIC
   aps.cpp
   schedule.cpp
   diagram.cpp
+  contact_strip.cpp
   classify.cpp
   patterns.cpp
 )

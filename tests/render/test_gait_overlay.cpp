@@ -61,7 +61,7 @@ double free_cursor(const std::array<std::vector<gait::Interval>, gait::kNumLegs>
   return 0.5;
 }
 
-Image draw(const gait::ApsParams& aps, const gait::GaitState& g, const ContactStrip* strip) {
+Image draw(const gait::ApsParams& aps, const gait::GaitState& g, const gait::ContactStrip* strip) {
   OffscreenContext context(kWidth, kHeight);
   OverlayRenderer overlay(kHeight);
   OverlayInfo info;
@@ -127,7 +127,7 @@ TEST(GaitOverlay, MeasuredStripFromTheScheduleLinesUpUnderTheBars) {
   aps.lag_pair = 0.25;
   aps.lag_hind = 0.5;
   // "Measurements" that follow the plan exactly, sampled at 240 Hz for 1.3 cycles.
-  ContactStrip strip;
+  gait::ContactStrip strip;
   gait::GaitState g;
   for (double t = 0; t < 1.3 * aps.cycle_fore_s; t += 1.0 / 240) {
     g = gait::schedule_at(aps, t);
@@ -138,7 +138,7 @@ TEST(GaitOverlay, MeasuredStripFromTheScheduleLinesUpUnderTheBars) {
   const Image img = draw(aps, g, &strip);
   const GaitDiagramLayout l = OverlayRenderer::diagram_layout(kWidth, kHeight);
   const auto bars = gait::stance_intervals(aps);
-  const double cursor = l.column(diagram_position(aps, g, 0));
+  const double cursor = l.column(gait::diagram_position(aps, g, 0));
   for (int leg = 0; leg < gait::kNumLegs; ++leg) {
     SCOPED_TRACE(gait::kLegNames[leg]);
     const int y = int((l.measured_y0[leg] + l.measured_y1[leg]) / 2);

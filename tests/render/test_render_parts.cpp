@@ -1,6 +1,6 @@
 // The parts of pronk_render that need no GL context: camera views and their parsing,
-// the follow camera, contact sheets, PNG files, atomic output files, the scene batch, the
-// contact strip of the gait diagram, and the video writer's refusals.
+// the follow camera, contact sheets, PNG files, atomic output files, the scene batch, and the
+// video writer's refusals.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +9,6 @@
 #include "render/atomic_file.h"
 #include "render/camera.h"
 #include "render/contact_sheet.h"
-#include "render/gait_diagram.h"
 #include "render/image.h"
 #include "render/scene_batch.h"
 #include "render/scene_from_state.h"
@@ -178,22 +177,6 @@ TEST(SceneBatch, HoldsEveryVisualShapeOfTheRobotAndMarksCasters) {
   for (int v = 0; v < batch.caster_vertex_count; ++v)
     top = std::max(top, batch.vertices[std::size_t(v) * SceneBatch::kFloatsPerVertex + 2]);
   EXPECT_NEAR(top, 0.11, 0.01);
-}
-
-TEST(ContactStrip, KeepsLessThanOneCycleAndWraps) {
-  gait::ApsParams aps;
-  ContactStrip strip;
-  for (double t = 0; t < 3 * aps.cycle_fore_s; t += 0.01) {
-    const auto g = gait::schedule_at(aps, t);
-    strip.add(aps, g, {true, false, true, false});
-  }
-  for (int leg = 0; leg < 4; ++leg) {
-    double covered = 0;
-    for (const auto& s : strip.samples(leg)) covered += s.advance;
-    EXPECT_LT(covered, 1.0);
-    EXPECT_GT(covered, 0.95);
-    EXPECT_EQ(strip.samples(leg).back().contact, leg % 2 == 0);
-  }
 }
 
 TEST(FootTrails, KeepTheLastSecondsAndRestartOnReset) {
