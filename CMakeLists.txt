@@ -13,11 +13,22 @@ endif()
 # library and its fast unit tests; GL, video and the GUI stay out of it.
 option(PRONK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PRONK_CORE_ONLY "Build only pronk_core and its unit tests" OFF)
+# The ThreadSanitizer build (scripts/test builds it in build-tsan/): the core, the GUI's
+# window-free logic (pronk_gui_logic: the background optimizer and stress runs, the live
+# simulation) and only the tests labelled tsan, which exercise their threads.
+option(PRONK_TSAN "Build with ThreadSanitizer: the threaded code and its tests only" OFF)
+if(PRONK_TSAN AND PRONK_SANITIZE)
+  message(FATAL_ERROR "PRONK_TSAN and PRONK_SANITIZE cannot be combined: ThreadSanitizer excludes AddressSanitizer")
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(PRONK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PRONK_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -46,7 +57,10 @@ set(PRONK_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 enable_testing()
 add_subdirectory(core)
-if(NOT PRONK_CORE_ONLY)
+if(PRONK_TSAN)
+  # Only pronk_gui_logic of the app: app/gui/CMakeLists.txt stops after it.
+  add_subdirectory(app/gui)
+elseif(NOT PRONK_CORE_ONLY)
   foreach(dir render app bench)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})

@@ -1,12 +1,17 @@
 # One GoogleTest executable per test source. Each module registers its tests in
 # tests/<module>.cmake with pronk_add_test(); label "unit" marks the fast ones that
-# the sanitizer build also runs.
+# the sanitizer build also runs. Option TSAN marks the ones that exercise threads, which
+# the ThreadSanitizer build (PRONK_TSAN) alone builds and labels "tsan"; TSAN_FILTER (a
+# gtest filter) picks the cases it registers where the whole test is too slow under TSan.
 include(GoogleTest)
 
 function(pronk_add_test name)
-  cmake_parse_arguments(T "UNIT" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
-  # The sanitizer build runs only the fast unit tests; it need not compile the others.
+  cmake_parse_arguments(T "UNIT;TSAN" "TIMEOUT;TSAN_FILTER" "SOURCES;LIBS" ${ARGN})
+  # The sanitizer builds run only their own label; they need not compile the others.
   if(PRONK_SANITIZE AND NOT T_UNIT)
+    return()
+  endif()
+  if(PRONK_TSAN AND NOT T_TSAN)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
@@ -19,11 +24,21 @@ function(pronk_add_test name)
   else()
     set(labels slow)
   endif()
+  # In the TSan build every test is a tsan test, and that is its one label: a list
+  # ("slow;tsan") does not survive gtest_discover_tests, which splits it into LABELS slow
+  # and a property named tsan.
+  if(PRONK_TSAN)
+    set(labels tsan)
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  set(filter)
+  if(PRONK_TSAN AND T_TSAN_FILTER)
+    set(filter TEST_FILTER ${T_TSAN_FILTER})
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+                       DISCOVERY_TIMEOUT 60 ${filter})
 endfunction()
 
 file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)

@@ -9,4 +9,3 @@ pronk_add_test(test_state_estimator UNIT
 pronk_add_test(test_estimator_world UNIT
                SOURCES estimate/test_estimator_world.cpp estimate/estimator_run.cpp estimate/synthetic_robot.cpp sim/standing.cpp
                LIBS pronk_estimate pronk_sim)
-target_include_directories(test_estimator_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

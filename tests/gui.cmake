@@ -1,7 +1,9 @@
-# The GUI's window-free logic (pronk_gui_logic).
+# The GUI's window-free logic (pronk_gui_logic): its background runs are threaded, so the
+# TSan build runs these too.
 if(TARGET pronk_gui_logic)
-  pronk_add_test(test_gui_logic
+  pronk_add_test(test_gui_logic TSAN
     SOURCES gui/test_gait_drag.cpp gui/test_edit_history.cpp gui/test_live_sim.cpp gui/test_optimizer_runner.cpp
+            gui/test_stress_runner.cpp
     LIBS pronk_gui_logic)
 endif()
 # GUI tests (not UNIT: they need pronk_render's OSMesa and the GUI library). The headless

@@ -4,5 +4,8 @@ pronk_add_test(test_cmaes UNIT SOURCES optimize/test_cmaes.cpp
                optimize/test_cmaes_state.cpp LIBS pronk_optimize)
 pronk_add_test(test_cmaes_convergence UNIT SOURCES optimize/test_cmaes_convergence.cpp LIBS pronk_optimize)
 pronk_add_test(test_param_space UNIT SOURCES optimize/test_param_space.cpp LIBS pronk_optimize)
-# A short real optimization with roll-outs on 1 and 2 threads (slow).
-pronk_add_test(test_gait_optimizer SOURCES optimize/test_gait_optimizer.cpp LIBS pronk_optimize)
+# A short real optimization with roll-outs on 1 and 2 threads (slow). Under TSan, two
+# short runs on 2 threads (one across curriculum stages): the 64-evaluation runs take
+# minutes there and add no other threading.
+pronk_add_test(test_gait_optimizer TSAN SOURCES optimize/test_gait_optimizer.cpp LIBS pronk_optimize
+               TSAN_FILTER "GaitOptimizer.NoCandidate*:GaitOptimizer.Curriculum*")

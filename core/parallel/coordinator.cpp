@@ -16,6 +16,7 @@
 
 #include "parallel/protocol.h"
 #include "parallel/tbb_parallelism.h"
+#include "rollout/tbb_handoff.h"
 
 namespace pronk::parallel {
 namespace {
@@ -228,9 +229,10 @@ std::vector<rollout::ScenarioResult> Coordinator::run(const rollout::RolloutBatc
   std::thread local([&] {
     try {
       tbb::task_arena arena(s.threads);
+      rollout::TbbJoin join;  // TSan cannot see oneTBB's hand-overs: rollout/tbb_handoff.h
       arena.execute([&] {
         // As run_batch_locally: one roll-out per task; each takes the next free index.
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), rollout::TbbTask([&](const tbb::blocked_range<std::size_t>& r) {
           for (std::size_t k = r.begin(); k < r.end(); ++k) {
             const auto i = claim();
             if (!i) continue;
@@ -242,8 +244,9 @@ std::vector<rollout::ScenarioResult> Coordinator::run(const rollout::RolloutBatc
             }
             wake.notify_one();
           }
-        });
+        }, &join));
       });
+      join.joined();
     } catch (...) {
       std::lock_guard lock(mutex);
       local_error = std::current_exception();

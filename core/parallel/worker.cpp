@@ -12,6 +12,7 @@
 
 #include "parallel/protocol.h"
 #include "parallel/tbb_parallelism.h"
+#include "rollout/tbb_handoff.h"
 
 namespace pronk::parallel {
 namespace {
@@ -93,7 +94,9 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
     if (!batch || id != batch_id || i >= batch->view().size())
       throw FarmError("rank 0 sent a task of a batch this rank does not have");
     ++running;
-    arena.enqueue([outbox, b = batch, id, i] {
+    // TbbTask: TSan cannot see oneTBB hand this functor to its worker (rollout/tbb_handoff.h);
+    // the results come back through the outbox's mutex.
+    arena.enqueue(rollout::TbbTask([outbox, b = batch, id, i] {
       std::string message;
       try {
         WireWriter w = protocol::begin(Kind::result);
@@ -107,7 +110,7 @@ ServeEnd serve(Channel& channel, const Fingerprint& mine, int threads_wanted, co
       std::lock_guard lock(outbox->mutex);
       outbox->messages.push_back(std::move(message));
       outbox->wake.notify_one();
-    });
+    }));
   };
 
   // The end has two steps, so that every living rank ends MPI the same way: rank 0

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include "rollout/tbb_handoff.h"
+
 namespace pronk::rollout {
 
 std::size_t RolloutBatch::size() const {
@@ -38,9 +40,10 @@ std::vector<ScenarioResult> run_batch_locally(const RolloutBatch& b, int threads
   bool skipped = false;
   const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(workers);
+  TbbJoin join;  // TSan cannot see oneTBB's hand-overs: rollout/tbb_handoff.h
   arena.execute([&] {
     // One roll-out per task: they take 0.1-1 s each, far more than scheduling costs.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), TbbTask([&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i < r.end(); ++i) {
         if (control.stop.stop_requested()) {
           std::lock_guard lock(mutex);
@@ -52,8 +55,9 @@ std::vector<ScenarioResult> run_batch_locally(const RolloutBatch& b, int threads
         ++done;
         if (control.progress) control.progress(done, n);
       }
-    });
+    }, &join));
   });
+  join.joined();
   // A skipped roll-out has no result: a partial vector would read as survivals.
   if (skipped) throw Cancelled();
   return results;

@@ -1,11 +1,13 @@
 // CMA-ES in the GUI's background thread: it finishes a tiny budget with a snapshot per
-// generation, pauses between generations, stops after the current one, and bad settings
-// fail at Start with nothing running.
+// generation, pauses between generations, stops after the current one, bad settings
+// fail at Start with nothing running, and the live robot stepping on the GUI's thread
+// meanwhile changes none of its results (nothing mutable is shared).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <thread>
 
+#include "gui/live_sim.h"
 #include "gui/optimizer_runner.h"
 #include "preset/preset.h"
 
@@ -88,6 +90,37 @@ TEST_F(OptimizerRunnerTest, StopEndsAfterTheCurrentGeneration) {
   EXPECT_EQ(s.costs.size() % 6, 0u);  // whole generations only
   EXPECT_LT(s.costs.size(), 600u);
   EXPECT_TRUE(s.best.has_value());
+}
+
+// As in the GUI: frames step the live simulation and read snapshots while the worker runs
+// generations on two roll-out threads. The TSan build runs this for data races.
+TEST_F(OptimizerRunnerTest, TheLiveSimulationAlongsideChangesNoResult) {
+  OptimizerRunner alone(model);
+  alone.start(setup, settings(), 2);
+  const auto quiet = wait_for(alone, [](const OptimizerSnapshot& s) { return s.state != RunState::Running; });
+  ASSERT_EQ(quiet.state, RunState::Finished) << quiet.error;
+
+  OptimizerRunner r(model);
+  LiveSim live(model, setup);
+  r.start(setup, settings(), 2);
+  int frames = 0;
+  std::uint64_t seen = 0;
+  OptimizerSnapshot s;
+  for (const auto t0 = std::chrono::steady_clock::now(); (s = r.snapshot()).state == RunState::Running;) {
+    EXPECT_GE(s.version, seen) << "the snapshot went back";
+    seen = s.version;
+    live.advance(0.01);
+    ++frames;
+    ASSERT_LT(std::chrono::steady_clock::now() - t0, 120s) << "the run did not finish";
+  }
+  ASSERT_EQ(s.state, RunState::Finished) << s.error;
+  EXPECT_GT(frames, 0);
+  EXPECT_GT(live.time_s(), 0.0);
+  EXPECT_EQ(s.costs, quiet.costs);
+  EXPECT_EQ(s.fell, quiet.fell);
+  EXPECT_EQ(s.best_cost, quiet.best_cost);
+  ASSERT_TRUE(s.best && quiet.best);
+  EXPECT_TRUE(*s.best == *quiet.best);
 }
 
 TEST_F(OptimizerRunnerTest, BadSettingsFailAtStart) {
