@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <string>
+#include <thread>
 
 #include "gui/live_sim.h"
 #include "gui/stress_runner.h"
@@ -34,7 +35,11 @@ struct StressRunnerTest : ::testing::Test {
     while ((s = r.snapshot()).state == RunState::Running) {
       EXPECT_GE(s.done, done) << "progress went back";
       done = s.done;
-      if (live) live->advance(0.01);
+      // A frame: the live robot steps, or the GUI idles (not a busy loop on the mutex).
+      if (live)
+        live->advance(0.01);
+      else
+        std::this_thread::sleep_for(10ms);
       if (std::chrono::steady_clock::now() - t0 > 120s) {
         ADD_FAILURE() << "the stress run did not end";
         break;
