@@ -90,6 +90,7 @@ struct OptimizeOptions {
   std::string resume;
   std::string checkpoint;
   bool quiet = false;
+  bool list = false;
 };
 
 std::string duration(double s) {
@@ -165,6 +166,36 @@ class HistoryWriter {
   std::ofstream file_;
 };
 
+// `--list`: every parameter of the preset by the name --free takes, its value, the set a
+// preset accepts and, for the free ones, the search bounds (the preset's set, or --free's).
+int list_parameters(const preset::Preset& start, const OptimizeOptions& opt) {
+  optimize::OptimizationSettings settings = start.optimization;
+  optimize::ParamSpace space(start.setup());
+  try {
+    if (!opt.free.empty()) settings = command::optimize_settings(start, opt.preset, {opt.free, 0, -1, 0});
+    for (const auto& [follower, leader] : settings.ties) space.tie(follower, leader);
+    for (const auto& f : settings.free) space.set_free(f.name, f.lower, f.upper);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pronk optimize: %s\n", e.what());
+    return 1;
+  }
+  std::printf("%-44s %12s  %-22s %s\n", "parameter", "value", "valid", "search");
+  for (const auto& e : space.entries()) {
+    std::string search;
+    if (e.free) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "free in [%g, %g]", e.lower, e.upper);
+      search = buf;
+    } else if (const auto tie = space.ties().find(e.name); tie != space.ties().end()) {
+      search = "= " + tie->second;
+    }
+    std::printf("%-44s %12.6g  %-22s %s\n", e.name.c_str(), optimize::get_param(start.setup(), e.name),
+                e.range.to_string().c_str(), search.c_str());
+  }
+  std::printf("%d parameters, %zu free\n", space.size(), space.free_names().size());
+  return 0;
+}
+
 int run_optimize(const OptimizeOptions& opt) {
   if (is_worker_rank()) return serve_farm("optimize", opt.preset, opt.threads);
   // Rank 0 of an MPI job: the handshake comes first, so that every later way out (a bad
@@ -183,6 +214,7 @@ int run_optimize(const OptimizeOptions& opt) {
     std::fprintf(stderr, "pronk optimize: %s\n", e.what());
     return 1;
   }
+  if (opt.list) return list_parameters(start, opt);
   optimize::OptimizationSettings settings;
   try {
     settings = command::optimize_settings(start, opt.preset, {opt.free, opt.evals, opt.seed, opt.seconds});
@@ -326,6 +358,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--checkpoint", opt->checkpoint, "Checkpoint written after each generation (default OUT.checkpoint.json)");
   cmd->add_option("--resume", opt->resume, "Continue from a checkpoint");
   cmd->add_flag("--quiet", opt->quiet, "No progress lines");
+  cmd->add_flag("--list", opt->list, "List the preset's parameters (names for --free, values, ranges) and exit");
   cmd->callback([opt] { set_exit_status(run_optimize(*opt)); });
 }
 

@@ -132,3 +132,20 @@ TEST(CliOptimize, BadInputIsOneClearError) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
 }
+
+// The names the error messages point to: every parameter, the free ones with their search
+// bounds and the tied ones with their leader; --free changes the set shown.
+TEST(CliOptimize, ListShowsEveryParameterTheFreeOnesAndTheTies) {
+  const std::string flying_trot = std::string(PRONK_SOURCE_DIR) + "/presets/flying_trot.json";
+  auto r = run_pronk("optimize --preset " + flying_trot + " --list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("gait.duty_fore "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("free in [0.3, 0.42]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("= gait.cycle_fore_s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", 18 free\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("gen "), std::string::npos) << "it optimized";
+  r = run_pronk("optimize --preset " + kPreset + " --list --free control.vmc.kp_pitch=50,800");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("free in [50, 800]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", 1 free\n"), std::string::npos) << r.out;
+}
