@@ -67,7 +67,7 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 }
 
 // The presets that pass the whole suite today; issue 10 tracks the rest (docs/results.md).
-INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset, ::testing::Values("stand", "trot", "walking_trot"));
+INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset, ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk"));
 
 TEST(CliStress, OnlyRunsTheNamedScenariosAndTracesOne) {
   const auto dir = std::filesystem::temp_directory_path() / ("pronk_stress_trace_" + std::to_string(::getpid()));
