@@ -23,6 +23,7 @@
 #include "farm.h"
 #include "io/atomic_file.h"
 #include "optimize/gait_optimizer.h"
+#include "optimize/history_csv.h"
 #include "preset/preset.h"
 
 namespace pronk::app {
@@ -148,32 +149,11 @@ class HistoryWriter {
     if (append) keep_rows_up_to(opt.evaluations());
     file_.open(path, append ? std::ios::app : std::ios::trunc);
     if (!file_) throw io::IoError(path + " cannot be written");
-    if (!append) {
-      file_ << "evaluation,generation,stage,cost,fell,flight_fraction,mean_speed_mps";
-      for (const auto& [name, v] : optimize::rollout_cost({}, 1.0, {}, {}).terms) file_ << ",term." << name;
-      for (const auto& name : opt.space().free_names()) file_ << "," << name;
-      file_ << "\n";
-    }
+    if (!append) file_ << optimize::history_header(opt.space().free_names());
   }
   void write(const std::vector<optimize::RolloutRecord>& all, std::size_t from) {
     if (!file_) return;
-    char buf[64];
-    for (std::size_t i = from; i < all.size(); ++i) {
-      const auto& r = all[i];
-      file_ << r.evaluation << "," << r.generation << "," << r.stage << ",";
-      std::snprintf(buf, sizeof buf, "%.10g,%d,%.6g,%.6g", r.cost.total, r.fell ? 1 : 0, r.flight_fraction,
-                    r.mean_speed_mps);
-      file_ << buf;
-      for (const auto& [name, v] : r.cost.terms) {
-        std::snprintf(buf, sizeof buf, ",%.8g", v);
-        file_ << buf;
-      }
-      for (Eigen::Index k = 0; k < r.x.size(); ++k) {
-        std::snprintf(buf, sizeof buf, ",%.10g", r.x[k]);
-        file_ << buf;
-      }
-      file_ << "\n";
-    }
+    for (std::size_t i = from; i < all.size(); ++i) file_ << optimize::history_row(all[i]);
     file_.flush();
   }
 
@@ -186,7 +166,8 @@ class HistoryWriter {
     for (bool header = true; std::getline(in, line); header = false) {
       // A row without its newline was cut short; a row's first field is its evaluation.
       const bool whole = !in.eof();
-      if (header || (whole && std::atoi(line.c_str()) <= evaluations && std::atoi(line.c_str()) > 0))
+      const long evaluation = optimize::history_row_evaluation(line);
+      if (header || (whole && evaluation > 0 && evaluation <= evaluations))
         kept += line + "\n";
       else
         dropped = true;
@@ -261,12 +242,7 @@ int run_optimize(const OptimizeOptions& opt) {
   try {
     optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads, farm.get());
     if (!opt.resume.empty()) {
-      std::ifstream in(opt.resume);
-      if (!in) {
-        std::fprintf(stderr, "pronk optimize: --resume %s: cannot read the checkpoint\n", opt.resume.c_str());
-        return 1;
-      }
-      optimizer->restore(nlohmann::json::parse(in));
+      optimizer->restore_file(opt.resume);
       if (opt.evals != 0 && opt.evals != optimizer->settings().evaluations && !opt.quiet)
         std::printf("resuming %s: the run keeps its budget of %d roll-outs (--evals %d ignored)\n", opt.resume.c_str(),
                     optimizer->settings().evaluations, opt.evals);

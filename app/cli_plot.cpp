@@ -9,15 +9,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
 #include "gui/plot_widget.h"
 #include "io/atomic_file.h"
+#include "optimize/history_csv.h"
 #include "render/image.h"
 #include "render/offscreen_context.h"
 
@@ -31,61 +30,17 @@ struct PlotOptions {
   std::string title;
 };
 
-struct History {
-  std::vector<float> evaluation, cost, best;
-  int falls = 0;
-};
-
-// Reads the evaluation and cost columns of pronk optimize's history CSV.
-bool read_history(const std::string& path, History& h, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot be read";
-    return false;
-  }
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("evaluation,generation,stage,cost,fell", 0) != 0) {
-    error = path + ": not a pronk optimize history (expected the header evaluation,generation,stage,cost,fell,...)";
-    return false;
-  }
-  int row = 1;
-  float best = std::numeric_limits<float>::infinity();
-  while (std::getline(in, line)) {
-    ++row;
-    std::stringstream ss(line);
-    std::string field[5];
-    for (auto& f : field) std::getline(ss, f, ',');
-    char* end = nullptr;
-    const float e = std::strtof(field[0].c_str(), &end);
-    const bool e_ok = end != field[0].c_str();
-    const float c = std::strtof(field[3].c_str(), &end);
-    if (!e_ok || end == field[3].c_str() || !std::isfinite(c)) {
-      error = path + ": row " + std::to_string(row) + " has no numeric evaluation and cost";
-      return false;
-    }
-    best = std::min(best, c);
-    h.evaluation.push_back(e);
-    h.cost.push_back(c);
-    h.best.push_back(best);
-    h.falls += field[4] == "1";
-  }
-  if (h.cost.empty()) {
-    error = path + ": has no roll-outs";
-    return false;
-  }
-  return true;
-}
-
 int run_plot(const PlotOptions& opt) {
   int w = 0, h = 0;
   if (std::sscanf(opt.size.c_str(), "%dx%d", &w, &h) != 2 || w < 320 || h < 240 || w > 4096 || h > 4096) {
     std::fprintf(stderr, "pronk plot: --size %s: expected WIDTHxHEIGHT between 320x240 and 4096x4096\n", opt.size.c_str());
     return 1;
   }
-  History hist;
-  std::string error;
-  if (!read_history(opt.history, hist, error)) {
-    std::fprintf(stderr, "pronk plot: %s\n", error.c_str());
+  optimize::CostHistory hist;
+  try {
+    hist = optimize::read_history(opt.history);
+  } catch (const optimize::HistoryError& e) {
+    std::fprintf(stderr, "pronk plot: %s\n", e.what());
     return 1;
   }
   try {

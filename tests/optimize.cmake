@@ -6,3 +6,7 @@ pronk_add_test(test_cmaes_convergence UNIT SOURCES optimize/test_cmaes_convergen
 pronk_add_test(test_param_space UNIT SOURCES optimize/test_param_space.cpp LIBS pronk_optimize)
 # A short real optimization with roll-outs on 1 and 2 threads (slow).
 pronk_add_test(test_gait_optimizer SOURCES optimize/test_gait_optimizer.cpp LIBS pronk_optimize)
+# The readers of outside data: checkpoints (--resume) and the history CSV (pronk plot),
+# with the fuzzer's findings (tests/fuzz/corpus/) as regression inputs.
+pronk_add_test(test_checkpoint_file UNIT SOURCES optimize/test_checkpoint_file.cpp LIBS pronk_optimize pronk_preset)
+pronk_add_test(test_history_csv UNIT SOURCES optimize/test_history_csv.cpp LIBS pronk_optimize)

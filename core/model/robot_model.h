@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pronk::model {
@@ -81,6 +82,8 @@ struct LinkGeometry {
 class RobotModel {
  public:
   static RobotModel load(const std::filesystem::path& urdf);
+  // The same from the URDF's text; `source` names it in messages. Throws ModelError.
+  static RobotModel parse(std::string_view urdf_xml, const std::string& source);
   // The StarlETH model shipped in assets/ (PRONK_SOURCE_DIR or next to the binary).
   static RobotModel load_default();
   static std::filesystem::path default_urdf_path();

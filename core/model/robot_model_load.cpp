@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/one_line.h"
 #include "model/robot_model.h"
 
 namespace pronk::model {
@@ -31,7 +32,8 @@ struct Loader {
   std::string file;
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw ModelError(file + ": " + what);
+    // `what` may quote the file's names and urdfdom's words about its bytes: one line.
+    throw ModelError(io::one_line(file + ": " + what));
   }
 
   LinkInertia inertia_of(const urdf::Link& link) const {
@@ -155,9 +157,14 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   if (!in) L.fail("cannot open the robot model (file missing or unreadable)");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  return parse(buffer.str(), urdf.string());
+}
+
+RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
+  Loader L{source};
   // urdfdom reports parse errors through console_bridge; pronk reports them itself.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(buffer.str());
+  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(std::string(xml));
   if (!parsed) L.fail("not a valid URDF robot description (XML or URDF structure is malformed)");
   const urdf::Link* root = parsed->getRoot().get();
   if (!root) L.fail("the URDF has no root link");

@@ -26,5 +26,6 @@ target_sources(pronk_optimize PRIVATE
   evaluator.cpp
   robust.cpp
   gait_optimizer.cpp
+  history_csv.cpp
 )
-target_link_libraries(pronk_optimize PUBLIC pronk_model PRIVATE TBB::tbb)
+target_link_libraries(pronk_optimize PUBLIC pronk_model PRIVATE TBB::tbb pronk_io)

@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include "io/one_line.h"
+#include "io/read_file.h"
 
 namespace pronk::optimize {
 namespace {
@@ -183,26 +187,107 @@ nlohmann::json GaitOptimizer::save() const {
   return j;
 }
 
+namespace {
+
+// A checkpoint field's number, by name; nlohmann's get<int>() of 1e300 would be undefined.
+const nlohmann::json& checkpoint_field(const nlohmann::json& j, const char* key) {
+  if (!j.is_object()) throw CmaesError("the checkpoint must be a JSON object");
+  const auto it = j.find(key);
+  if (it == j.end()) throw CmaesError(std::string("the checkpoint has no ") + key);
+  return *it;
+}
+
+double checkpoint_number(const nlohmann::json& j, const char* key) {
+  if (!j.is_number() || !std::isfinite(j.get<double>()))
+    throw CmaesError(std::string(key) + " must be a finite number");
+  return j.get<double>();
+}
+
+// nlohmann's "[json.exception.parse_error.101] " tag means nothing to a person.
+std::string without_json_tag(std::string why) {
+  const auto close = why.find("] ");
+  if (why.rfind("[json.exception.", 0) == 0 && close != std::string::npos) why.erase(0, close + 2);
+  return why;
+}
+
+bool same_box(const CmaesProblem& a, const CmaesProblem& b) {
+  return a.x0.size() == b.x0.size() && a.lower == b.lower && a.upper == b.upper && a.free == b.free;
+}
+
+}  // namespace
+
 void GaitOptimizer::restore(const nlohmann::json& j) {
+  // Everything is read and checked before anything is assigned: a damaged checkpoint
+  // leaves the optimizer as it was.
   try {
-    if (j.at("free").get<std::vector<std::string>>() != space_.free_names())
+    const nlohmann::json& free = checkpoint_field(j, "free");
+    if (!free.is_array() || !std::all_of(free.begin(), free.end(), [](const auto& f) { return f.is_string(); }) ||
+        free.get<std::vector<std::string>>() != space_.free_names())
       throw CmaesError("the checkpoint's free parameters differ from this preset's optimization.free");
-    auto cmaes = std::make_unique<Cmaes>(Cmaes::restore(j.at("cmaes")));
-    const int stage = j.at("stage").get<int>();
-    if (stage < 0 || stage >= static_cast<int>(stage_models_.size()))
-      throw CmaesError("checkpoint stage " + std::to_string(stage) + " is outside the curriculum");
-    const auto best = j.at("best_x").get<std::vector<double>>();
+    auto cmaes = std::make_unique<Cmaes>(Cmaes::restore(checkpoint_field(j, "cmaes")));
+    // The search box comes from the preset: another one would hand out parameters of
+    // another length or outside the preset's bounds.
+    if (!same_box(cmaes->problem(), cmaes_->problem()))
+      throw CmaesError("cmaes.problem's bounds differ from this preset's optimization.free bounds");
+    if (cmaes->options().max_evaluations < 1 || cmaes->options().max_evaluations > kMaxEvaluations)
+      throw CmaesError("cmaes.options.max_evaluations must be in [1, " + std::to_string(kMaxEvaluations) + "]");
+    const nlohmann::json& jstage = checkpoint_field(j, "stage");
+    const auto stages = static_cast<std::int64_t>(stage_models_.size());
+    if (!jstage.is_number_integer() || jstage.get<std::int64_t>() < 0 || jstage.get<std::int64_t>() >= stages ||
+        (jstage.is_number_unsigned() && jstage.get<std::uint64_t>() >= static_cast<std::uint64_t>(stages)))
+      throw CmaesError("stage must be a whole number in [0, " + std::to_string(stages - 1) + "] (the curriculum's stages)");
+    const int stage = jstage.get<int>();
+    const nlohmann::json& jbest = checkpoint_field(j, "best_x");
+    if (!jbest.is_array()) throw CmaesError("best_x must be an array of numbers");
+    std::vector<double> best;
+    for (const auto& v : jbest) best.push_back(checkpoint_number(v, "best_x[]"));
+    const CmaesProblem& box = cmaes->problem();
+    if (!best.empty() && static_cast<Eigen::Index>(best.size()) != box.x0.size())
+      throw CmaesError("best_x must be empty or have " + std::to_string(box.x0.size()) + " entries (optimization.free)");
+    for (std::size_t i = 0; i < best.size(); ++i)
+      if (box.lower.size() > 0 && (best[i] < box.lower[i] || best[i] > box.upper[i]))
+        throw CmaesError("best_x[" + std::to_string(i) + "] is outside the bounds of " + space_.free_names()[i]);
+    // With no best yet the cost is not used (a fresh run's is 0).
+    const double best_cost = best.empty() ? 0.0 : checkpoint_number(checkpoint_field(j, "best_cost"), "best_cost");
+    const double busy = j.contains("busy_s") ? checkpoint_number(j["busy_s"], "busy_s") : 0.0;
+    if (busy < 0) throw CmaesError("busy_s must be >= 0");
+
     cmaes_ = std::move(cmaes);
     // The restored run keeps its own budget.
     settings_.evaluations = static_cast<int>(cmaes_->options().max_evaluations);
     report_.budget = settings_.evaluations;
     stage_ = stage;
     best_x_ = Eigen::Map<const Eigen::VectorXd>(best.data(), static_cast<Eigen::Index>(best.size()));
-    best_cost_ = j.at("best_cost").get<double>();
-    busy_s_ = j.value("busy_s", 0.0);
+    best_cost_ = best_cost;
+    busy_s_ = busy;
   } catch (const nlohmann::json::exception& e) {
-    throw CmaesError(std::string("damaged optimizer checkpoint: ") + e.what());
+    throw CmaesError("damaged optimizer checkpoint: " + without_json_tag(e.what()));
   }
+}
+
+void GaitOptimizer::restore(std::string_view text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::exception& e) {
+    // nlohmann quotes the bytes it stopped at ("last read: ..."): one line.
+    throw CmaesError(io::one_line(source + ": not a valid checkpoint (JSON): " + without_json_tag(e.what())));
+  }
+  try {
+    restore(j);
+  } catch (const CmaesError& e) {
+    throw CmaesError(io::one_line(source + ": " + e.what()));
+  }
+}
+
+void GaitOptimizer::restore_file(const std::filesystem::path& path) {
+  std::string text;
+  try {
+    text = io::read_file(path, kMaxCheckpointBytes, "pronk optimize checkpoint");
+  } catch (const io::IoError& e) {
+    throw CmaesError(e.what());
+  }
+  restore(text, path.string());
 }
 
 }  // namespace pronk::optimize

@@ -8,7 +8,10 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/robot_model.h"
@@ -48,6 +51,10 @@ struct GenerationReport {
   StopReason stop = StopReason::none;
 };
 
+// A checkpoint holds two N x N matrices of ~25-byte numbers: far below this for any N a
+// preset can free; a bigger file is something else.
+inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{256} << 20;
+
 class GaitOptimizer {
  public:
   // Throws ParamSpaceError / CmaesError for a bad free parameter, bound or tie.
@@ -77,7 +84,12 @@ class GaitOptimizer {
   // The whole search state; restore() continues exactly where save() stopped (the
   // history is not included: the CSV holds it).
   nlohmann::json save() const;
+  // Throws CmaesError naming the field; the optimizer is unchanged then.
   void restore(const nlohmann::json& checkpoint);
+  // The same from a checkpoint file's text; `source` (the file) starts every message.
+  void restore(std::string_view checkpoint_text, const std::string& source);
+  // Reads the checkpoint file at `path` (at most kMaxCheckpointBytes) and restores it.
+  void restore_file(const std::filesystem::path& path);
 
  private:
   // `s` as curriculum stage `stage` rolls it out.

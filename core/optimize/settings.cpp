@@ -14,7 +14,8 @@ std::vector<param::FieldError> OptimizationSettings::validate() const {
       bad(path, "has bounds [" + param::Range::format(f.lower) + ", " + param::Range::format(f.upper) +
                     "], expected finite lower < upper");
   }
-  if (evaluations < 1 || evaluations > 10000000) bad("optimization.evaluations", "must be in [1, 10000000]");
+  if (evaluations < 1 || evaluations > kMaxEvaluations)
+    bad("optimization.evaluations", "must be in [1, " + std::to_string(kMaxEvaluations) + "]");
   if (population != 0 && population < 2) bad("optimization.population", "must be 0 (automatic) or >= 2");
   if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740992.0)
     bad("optimization.seed", "is " + param::Range::format(seed) + ", expected a whole number >= 0");

@@ -34,12 +34,15 @@ struct CurriculumStage {
   bool operator==(const CurriculumStage&) const = default;
 };
 
+// The largest roll-out budget a preset may ask for (and a checkpoint may carry).
+inline constexpr int kMaxEvaluations = 10000000;
+
 struct OptimizationSettings {
   std::vector<FreeParam> free;
   std::vector<std::pair<std::string, std::string>> ties;   // follower, leader
   CostWeights weights;
   CostTargets targets;
-  int evaluations = 1000;        // roll-out budget, across restarts and stages
+  int evaluations = 1000;        // roll-out budget, across restarts and stages (<= kMaxEvaluations)
   int population = 0;            // 0: 4 + floor(3 ln N), the paper's choice
   double seed = 1;               // a whole number
   double sigma0 = 0.3;           // share of each parameter's box

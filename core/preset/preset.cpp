@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "io/atomic_file.h"
+#include "io/one_line.h"
 #include "preset/optimization_section.h"
 #include "preset/sections.h"
 
@@ -108,8 +109,19 @@ std::vector<param::FieldError> Preset::validate() const {
   return errors;
 }
 
+namespace {
+// Messages quote the file's keys and the bytes the JSON parser stopped at: one line each.
+std::vector<param::FieldError> one_line_each(std::vector<param::FieldError> errors) {
+  for (auto& e : errors) e.message = io::one_line(e.message);
+  return errors;
+}
+}  // namespace
+
+// The base is built first: it gets the messages made one line there, the members after it.
 PresetError::PresetError(std::string source, std::vector<param::FieldError> errors)
-    : std::runtime_error(lines(source, errors)), source_(std::move(source)), errors_(std::move(errors)) {}
+    : std::runtime_error(lines(source, errors = one_line_each(std::move(errors)))),
+      source_(std::move(source)),
+      errors_(std::move(errors)) {}
 
 Preset parse(std::string_view text, const std::string& source) {
   Json root;

@@ -1,0 +1,94 @@
+// The history CSV of `pronk optimize --history` and `pronk plot`: what the writer writes
+// the reader reads back, and every kind of bad file gives one line naming the row. The
+// tests/fuzz/corpus/history/regress_* inputs are the fuzzer's (tests/fuzz/fuzz_history.cpp).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "optimize/gait_optimizer.h"
+#include "optimize/history_csv.h"
+
+using namespace pronk;
+using optimize::HistoryError;
+
+namespace {
+
+const std::string kHeader = "evaluation,generation,stage,cost,fell,flight_fraction,mean_speed_mps\n";
+
+std::string corpus_file(const std::string& name) {
+  std::ifstream in(std::string(PRONK_SOURCE_DIR) + "/tests/fuzz/corpus/history/" + name, std::ios::binary);
+  EXPECT_TRUE(in) << name;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    optimize::parse_history(text, "h.csv");
+  } catch (const HistoryError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("h.csv: ", 0), 0u) << m;
+    for (const char c : m) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || c == 0x7f) << m;
+    return m;
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return {};
+}
+
+}  // namespace
+
+TEST(HistoryCsv, ReadsWhatTheWriterWrites) {
+  optimize::RolloutRecord a, b;
+  a.evaluation = 1;
+  a.cost.total = 12.5;
+  a.fell = true;
+  a.x = Eigen::VectorXd::Constant(2, 0.25);
+  b.evaluation = 2;
+  b.generation = 1;
+  b.cost.total = 3.0;
+  b.x = Eigen::VectorXd::Constant(2, 0.5);
+  const std::string text = optimize::history_header({"p1", "p2"}) + optimize::history_row(a) + optimize::history_row(b);
+  EXPECT_EQ(text.rfind(std::string(optimize::kHistoryHeader), 0), 0u);
+  const auto h = optimize::parse_history(text, "h.csv");
+  ASSERT_EQ(h.cost.size(), 2u);
+  EXPECT_EQ(h.evaluation[1], 2.0f);
+  EXPECT_EQ(h.cost[0], 12.5f);
+  EXPECT_EQ(h.best[1], 3.0f);
+  EXPECT_EQ(h.falls, 1);
+  EXPECT_EQ(optimize::history_row_evaluation(optimize::history_row(b)), 2);
+  EXPECT_EQ(optimize::history_row_evaluation("x,1"), 0);
+}
+
+TEST(HistoryCsv, CrlfLinesAreRead) {
+  const auto h = optimize::parse_history("evaluation,generation,stage,cost,fell\r\n1,0,0,2.5,0\r\n", "h.csv");
+  EXPECT_EQ(h.cost.size(), 1u);
+}
+
+TEST(HistoryCsv, BadFilesNameTheRowAndField) {
+  EXPECT_NE(error_of("a,b,c\n1,2,3\n").find("not a pronk optimize history"), std::string::npos);
+  EXPECT_NE(error_of(kHeader).find("has no roll-outs"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "1,1,0\n").find("row 2 has 3 columns, expected at least 5"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0,1,0,1,0\n").find("row 2: evaluation must be a whole number"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "1.5,1,0,1,0\n").find("row 2: evaluation"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "1,1,0,1,2\n").find("row 2: fell must be 0 or 1"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "1,1,0,inf,0\n").find("row 2: cost must be a finite number"), std::string::npos);
+}
+
+TEST(HistoryCsv, FuzzerFindingsGiveOneLine) {
+  EXPECT_NE(error_of(corpus_file("regress_nan_cost.csv")).find("row 3: cost must be a finite number"), std::string::npos);
+  // A cost a float (what the plot draws) cannot hold.
+  EXPECT_NE(error_of(corpus_file("regress_huge_cost.csv")).find("row 2: cost must be a finite number"), std::string::npos);
+  EXPECT_NE(error_of(corpus_file("regress_control_char.csv")).find("row 2: cost"), std::string::npos);
+}
+
+TEST(HistoryCsv, ReadHistoryNamesTheFile) {
+  try {
+    optimize::read_history("/nonexistent/h.csv");
+    ADD_FAILURE();
+  } catch (const HistoryError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/h.csv: cannot be read: No such file or directory");
+  }
+}
