@@ -1,6 +1,7 @@
 #include "gait/diagram.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "gait/schedule.h"
@@ -46,9 +47,15 @@ std::vector<StanceSegment> stance_profile(const ApsParams& a, double t0, double 
   std::vector<StanceSegment> out;
   if (!(t1 > t0)) return out;
   const auto timing = leg_timings(a);
-  std::vector<double> events{t0, t1};
+  std::vector<double> events{t0};
+  std::size_t expected = 2;
+  for (const auto& lt : timing) expected += 2 * static_cast<std::size_t>((t1 - t0) / lt.cycle_s + 3);
+  events.reserve(std::min<std::size_t>(expected, std::size_t{1} << 22));
   for (const auto& lt : timing) {
-    // Touch-downs at first + k D, lift-offs DF D later, for every k reaching into [t0, t1].
+    // Touch-downs at first + k D, lift-offs DF D later, for every k reaching into [t0, t1]:
+    // one leg's events come in time order, so merging the legs' runs replaces a sort of
+    // up to ~500000 events (D_f = 60 s against D_h = 0.05 s).
+    const std::size_t run = events.size();
     const auto k0 = static_cast<long long>(std::floor((t0 - lt.first_touchdown_s) / lt.cycle_s)) - 1;
     for (long long k = k0;; ++k) {
       const double td = lt.first_touchdown_s + static_cast<double>(k) * lt.cycle_s;
@@ -56,22 +63,23 @@ std::vector<StanceSegment> stance_profile(const ApsParams& a, double t0, double 
       for (double e : {td, td + lt.duty * lt.cycle_s})
         if (e > t0 && e < t1) events.push_back(e);
     }
+    std::inplace_merge(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(run), events.end());
   }
-  std::sort(events.begin(), events.end());
+  events.push_back(t1);
+  // Rounding can put a lift-off (duty 1) a hair past the next touch-down.
+  if (!std::is_sorted(events.begin(), events.end())) std::sort(events.begin(), events.end());
   const double merge = 1e-9 * std::min(a.cycle_fore_s, a.cycle_hind_s);
   std::vector<double> cuts;
+  cuts.reserve(events.size());
   for (double e : events) {
     if (cuts.empty() || e - cuts.back() > merge) cuts.push_back(e);
   }
   cuts.back() = t1;  // a merged last event must not cut the window short
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const GaitState g = schedule_at(a, 0.5 * (cuts[i] + cuts[i + 1]));
-    StanceSegment s{cuts[i], cuts[i + 1], 0u, 0};
-    for (int leg = 0; leg < kNumLegs; ++leg)
-      if (g.in_stance(leg)) {
-        s.mask |= 1u << leg;
-        ++s.count;
-      }
+    // The mask only, not schedule_at()'s whole state: with D_f = 60 s against D_h = 0.05 s
+    // there are ~500000 cuts in 100 fore cycles (pronk gait took ~1 s in a sanitizer build).
+    const unsigned mask = stance_mask_at(a, 0.5 * (cuts[i] + cuts[i + 1]));
+    StanceSegment s{cuts[i], cuts[i + 1], mask, std::popcount(mask)};
     if (!out.empty() && out.back().mask == s.mask)
       out.back().end_s = s.end_s;
     else

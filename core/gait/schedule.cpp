@@ -60,6 +60,19 @@ GaitState schedule_at(const ApsParams& a, double t) {
   return evaluate(a, t / a.cycle_fore_s, t / a.cycle_hind_s - pair_offset_in_hind_cycles(a), t);
 }
 
+unsigned stance_mask_at(const ApsParams& a, double t) {
+  // leg_schedule's test (stance while the cycle phase is below the duty factor) on the
+  // phases schedule_at() passes it, without the rest of the schedule.
+  const double fore = t / a.cycle_fore_s;
+  const double hind = t / a.cycle_hind_s - pair_offset_in_hind_cycles(a);
+  unsigned mask = 0;
+  if (wrap01(fore) < a.duty_fore) mask |= 1u << LF;
+  if (wrap01(fore - a.lag_fore) < a.duty_fore) mask |= 1u << RF;
+  if (wrap01(hind) < a.duty_hind) mask |= 1u << LH;
+  if (wrap01(hind - a.lag_hind) < a.duty_hind) mask |= 1u << RH;
+  return mask;
+}
+
 GaitClock::GaitClock(const ApsParams& aps) : aps_(aps) {
   throw_if_invalid(aps);
   reset();

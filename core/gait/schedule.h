@@ -48,6 +48,9 @@ LegSchedule leg_schedule(double clock_phase, double lag, double duty, double cyc
 // The schedule of fixed parameters at time t after LF's first touch-down.
 // Parameters must be valid (ApsParams::validate() empty).
 GaitState schedule_at(const ApsParams& aps, double t);
+// Which legs schedule_at(aps, t) has in stance (bit i: leg i), from the same phases, for
+// the diagram's figures, which ask at every touch-down and lift-off of 100 cycles.
+unsigned stance_mask_at(const ApsParams& aps, double t);
 
 // The phase accumulators of a running gait. Copyable: its whole state is a few numbers.
 class GaitClock {

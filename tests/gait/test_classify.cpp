@@ -1,6 +1,7 @@
 // Gait classes, the stance diagram and the derived figures (flight phases, legs in stance).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <map>
 #include <string>
 
@@ -173,6 +174,36 @@ TEST(Figures, StanceProfileMatchesTheSchedule) {
       EXPECT_EQ(g.legs_in_stance(), s.count);
     }
   }
+}
+
+TEST(Figures, StanceMaskIsTheSchedulesStance) {
+  for (ApsParams a : {pattern("transverse_gallop"), pattern("trot"), pattern("pronk"), pattern("static_walk_lateral")}) {
+    for (double hind : {a.cycle_fore_s, 0.55, 0.05, 60.0}) {
+      a.cycle_hind_s = hind;
+      for (int k = 0; k < 5000; ++k) {
+        const double t = k * 0.00731;
+        const GaitState g = schedule_at(a, t);
+        unsigned mask = 0;
+        for (int leg = 0; leg < kNumLegs; ++leg) mask |= g.in_stance(leg) ? 1u << leg : 0u;
+        ASSERT_EQ(stance_mask_at(a, t), mask) << "t " << t << " D_h " << hind;
+      }
+    }
+  }
+}
+
+TEST(Figures, ExtremeCycleRatioIsQuick) {
+  // 1200 hind cycles per fore cycle over 100 fore cycles: ~500000 touch-downs and lift-offs.
+  ApsParams a = pattern("trot");
+  a.cycle_fore_s = 60.0;
+  a.cycle_hind_s = 0.05;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GaitFigures f = gait_figures(a);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A trot keeps one leg of each pair down, whatever the two clocks do.
+  EXPECT_EQ(f.flight_fraction, 0.0);
+  EXPECT_GE(f.min_legs_in_stance, 2);
+  // Generous for a sanitizer build on a busy machine; a hang (as 1e300 s once was) fails.
+  EXPECT_LT(s, 2.0) << "gait_figures took " << s << " s";
 }
 
 TEST(Figures, UnsteadyPatternAveragesOverManyCycles) {
