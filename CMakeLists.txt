@@ -13,10 +13,22 @@ endif()
 # library and its fast unit tests; GL, video and the GUI stay out of it.
 option(PRONK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PRONK_CORE_ONLY "Build only pronk_core and its unit tests" OFF)
+# The libFuzzer build (tests/fuzz/, scripts/test builds it in build-fuzz/ with clang and
+# PRONK_CORE_ONLY): the libraries get coverage instrumentation and ASan + UBSan, the
+# fuzz_* targets link libFuzzer's main; the normal test suite is not built there.
+option(PRONK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(PRONK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PRONK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PRONK_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -26,6 +26,12 @@ function(pronk_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The fuzz build (PRONK_FUZZ) builds the fuzz targets only.
+if(PRONK_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(f ${module_tests})
   include(${f})
