@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/one_line.h"
+#include "io/read_file.h"
 #include "model/robot_model.h"
 
 namespace pronk::model {
@@ -52,13 +53,13 @@ struct Loader {
     return out;
   }
 
-  std::vector<Shape> shapes_of(const std::vector<urdf::VisualSharedPtr>& visuals) const {
+  std::vector<Shape> shapes_of(const std::string& link, const std::vector<urdf::VisualSharedPtr>& visuals) const {
     std::vector<Shape> out;
     for (const auto& v : visuals) {
       if (!v || !v->geometry) continue;
       Shape s;
       s.origin = to_isometry(v->origin);
-      if (!add_geometry(*v->geometry, s)) continue;
+      if (!add_geometry(link, "visual", *v->geometry, s)) continue;
       if (v->material) s.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
                                  v->material->color.a};
       out.push_back(s);
@@ -66,41 +67,49 @@ struct Loader {
     return out;
   }
 
-  std::vector<Shape> shapes_of(const std::vector<urdf::CollisionSharedPtr>& collisions) const {
+  std::vector<Shape> shapes_of(const std::string& link, const std::vector<urdf::CollisionSharedPtr>& collisions) const {
     std::vector<Shape> out;
     for (const auto& c : collisions) {
       if (!c || !c->geometry) continue;
       Shape s;
       s.origin = to_isometry(c->origin);
-      if (add_geometry(*c->geometry, s)) out.push_back(s);
+      if (add_geometry(link, "collision", *c->geometry, s)) out.push_back(s);
     }
     return out;
   }
 
-  // Meshes are not supported: the model is drawn and simulated from primitives.
-  bool add_geometry(const urdf::Geometry& g, Shape& s) const {
+  // Meshes are not supported: the model is drawn and simulated from primitives. A size of
+  // 0 (or NaN) would reach Bullet as a degenerate shape and the renderer as a NaN matrix.
+  bool add_geometry(const std::string& link, const char* kind, const urdf::Geometry& g, Shape& s) const {
+    const std::string where = "link " + link + ": a " + kind + " ";
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(g);
         s.kind = Shape::Kind::Box;
         s.size = Vec3(b.dim.x, b.dim.y, b.dim.z);
-        return true;
+        if (!s.size.allFinite() || !(s.size.array() > 0).all()) fail(where + "box needs a size of three finite numbers > 0");
+        break;
       }
       case urdf::Geometry::SPHERE: {
         const auto& sp = static_cast<const urdf::Sphere&>(g);
         s.kind = Shape::Kind::Sphere;
         s.size = Vec3::Constant(sp.radius);
-        return true;
+        if (!(sp.radius > 0) || !std::isfinite(sp.radius)) fail(where + "sphere needs a finite radius > 0");
+        break;
       }
       case urdf::Geometry::CYLINDER: {
         const auto& c = static_cast<const urdf::Cylinder&>(g);
         s.kind = Shape::Kind::Cylinder;
         s.size = Vec3(c.radius, c.radius, c.length);
-        return true;
+        if (!s.size.allFinite() || !(s.size.array() > 0).all())
+          fail(where + "cylinder needs a finite radius and length > 0");
+        break;
       }
       default:
         return false;
     }
+    if (!s.origin.matrix().allFinite()) fail(where + "shape's origin must be finite numbers");
+    return true;
   }
 
   // The single revolute child joint of `link`, named as expected and turning about `axis`.
@@ -152,12 +161,14 @@ struct Loader {
 }  // namespace
 
 RobotModel RobotModel::load(const std::filesystem::path& urdf) {
-  Loader L{urdf.string()};
-  std::ifstream in(urdf);
-  if (!in) L.fail("cannot open the robot model (file missing or unreadable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), urdf.string());
+  // StarlETH's URDF is 12 KB; the cap turns a wrong path (/dev/zero) into one line.
+  std::string text;
+  try {
+    text = io::read_file(urdf, std::size_t{64} << 20, "URDF robot model");
+  } catch (const io::IoError& e) {
+    throw ModelError(e.what());
+  }
+  return parse(text, urdf.string());
 }
 
 RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
@@ -176,8 +187,8 @@ RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
   if (root->child_joints.size() != kNumLegs)
     L.fail("the base must have exactly four legs (found " +
            std::to_string(root->child_joints.size()) + " joints on " + root->name + ")");
-  m.geometry_.push_back({root->name, -1, -1, L.shapes_of(root->visual_array),
-                         L.shapes_of(root->collision_array)});
+  m.geometry_.push_back({root->name, -1, -1, L.shapes_of(root->name, root->visual_array),
+                         L.shapes_of(root->name, root->collision_array)});
 
   const std::array<Vec3, kJointsPerLeg> axes = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitY()};
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -190,8 +201,8 @@ RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
       link = parsed->getLink(j.child_link_name).get();
       if (!link) L.fail("joint " + j.name + " names a missing child link");
       info.links[k] = L.inertia_of(*link);
-      m.geometry_.push_back({link->name, leg, k, L.shapes_of(link->visual_array),
-                             L.shapes_of(link->collision_array)});
+      m.geometry_.push_back({link->name, leg, k, L.shapes_of(link->name, link->visual_array),
+                             L.shapes_of(link->name, link->collision_array)});
     }
     info.hip = info.joints[0].origin;
     info.segment_lengths_m[0] = L.length_along_minus_z(info.joints[1].origin, info.name + "_HFE");
@@ -211,18 +222,19 @@ RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
     for (const auto& c : foot->collision_array)
       if (c && c->geometry && c->geometry->type == urdf::Geometry::SPHERE)
         info.foot_radius_m = static_cast<const urdf::Sphere&>(*c->geometry).radius;
-    if (!(info.foot_radius_m > 0)) L.fail("foot link " + foot->name + " needs a sphere collision");
+    if (!(info.foot_radius_m > 0) || !std::isfinite(info.foot_radius_m))
+      L.fail("foot link " + foot->name + " needs a sphere collision of finite radius > 0");
     if (foot->inertial && foot->inertial->mass > 0)
       L.fail("foot link " + foot->name + " must be massless (put its mass in the shank)");
     // Foot shapes are drawn and collided with the shank, which carries them.
     LinkGeometry& shank_geometry = m.geometry_.back();
     Eigen::Isometry3d to_shank = Eigen::Isometry3d::Identity();
     to_shank.translation() = info.foot_in_shank;
-    for (Shape s : L.shapes_of(foot->visual_array)) {
+    for (Shape s : L.shapes_of(foot->name, foot->visual_array)) {
       s.origin = to_shank * s.origin;
       shank_geometry.visuals.push_back(s);
     }
-    for (Shape s : L.shapes_of(foot->collision_array)) {
+    for (Shape s : L.shapes_of(foot->name, foot->collision_array)) {
       s.origin = to_shank * s.origin;
       shank_geometry.collisions.push_back(s);
     }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "io/json_depth.h"
 #include "io/one_line.h"
 #include "io/read_file.h"
 
@@ -266,6 +267,9 @@ void GaitOptimizer::restore(const nlohmann::json& j) {
 }
 
 void GaitOptimizer::restore(std::string_view text, const std::string& source) {
+  if (io::json_nesting_depth(text) > io::kMaxJsonDepth)
+    throw CmaesError(io::one_line(source) + ": not a checkpoint: arrays and objects nest deeper than " +
+                     std::to_string(io::kMaxJsonDepth) + " levels");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.begin(), text.end());

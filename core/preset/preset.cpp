@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include "io/atomic_file.h"
+#include "io/json_depth.h"
 #include "io/one_line.h"
+#include "io/read_file.h"
 #include "preset/optimization_section.h"
 #include "preset/sections.h"
 
@@ -124,6 +126,9 @@ PresetError::PresetError(std::string source, std::vector<param::FieldError> erro
       errors_(std::move(errors)) {}
 
 Preset parse(std::string_view text, const std::string& source) {
+  if (io::json_nesting_depth(text) > io::kMaxJsonDepth)
+    fail(source, "arrays and objects nest deeper than " + std::to_string(io::kMaxJsonDepth) +
+                     " levels: not a preset (its sections nest 4 levels)");
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());
@@ -143,15 +148,15 @@ Preset parse(std::string_view text, const std::string& source) {
 }
 
 Preset load(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail(source, "is a directory, expected a preset file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(source, std::string("cannot be read: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(source, "cannot be read");
-  return parse(text.str(), source);
+  // A preset is a few KB; the cap turns a wrong path (/dev/zero, a video) into one line.
+  std::string text;
+  try {
+    text = io::read_file(path, kMaxPresetBytes, "preset file");
+  } catch (const io::IoError& e) {
+    const std::string m = e.what(), prefix = io::one_line(path.string()) + ": ";
+    fail(path.string(), m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
+  }
+  return parse(text, path.string());
 }
 
 namespace {

@@ -90,7 +90,9 @@ class PresetError : public std::runtime_error {
   std::vector<param::FieldError> errors_;
 };
 
-// Reads and validates a preset file. Throws PresetError listing every problem found.
+// Reads and validates a preset file (at most kMaxPresetBytes). Throws PresetError listing
+// every problem found.
+inline constexpr std::size_t kMaxPresetBytes = std::size_t{64} << 20;
 Preset load(const std::filesystem::path& path);
 // The same from JSON text; `source` names it in messages.
 Preset parse(std::string_view json_text, const std::string& source);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "io/json_depth.h"
 #include "io/one_line.h"
 #include "io/read_file.h"
 #include "process_temp_dir.h"
@@ -59,4 +60,11 @@ TEST(ReadFile, RefusesFoldersMissingFilesAndFilesOverTheCap) {
   expect_error(big, 3u << 20, "is larger than 3 MiB, more than any pronk optimize checkpoint");
   // A device that never ends: the cap stops it.
   expect_error("/dev/zero", 1u << 20, "is larger than 1 MiB");
+}
+
+TEST(JsonDepth, CountsArraysAndObjectsOutsideStrings) {
+  EXPECT_EQ(io::json_nesting_depth("1"), 0u);
+  EXPECT_EQ(io::json_nesting_depth(R"({"a": [1, {"b": []}]})"), 4u);
+  EXPECT_EQ(io::json_nesting_depth(R"({"[[[": "\"[{"})"), 1u);
+  EXPECT_EQ(io::json_nesting_depth(std::string(100000, '[')), 100000u);
 }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,10 +52,18 @@ struct CheckpointFile : ::testing::Test {
     ADD_FAILURE() << "no error";
     return {};
   }
-  std::string error_of(const nlohmann::json& j) { return error_of(j.dump()); }
+  std::string error_of_json(const nlohmann::json& j) { return error_of(j.dump()); }
+  // The checkpoint's start point (hex float strings), inside the box.
+  std::vector<double> start_values() const {
+    std::vector<double> x;
+    for (const auto& v : real["cmaes"]["problem"]["x0"]) x.push_back(std::strtod(v.get<std::string>().c_str(), nullptr));
+    return x;
+  }
 };
 
-bool has(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
+void expect_has(const std::string& message, const std::string& part) {
+  EXPECT_NE(message.find(part), std::string::npos) << "message: " << message << "\nexpected part: " << part;
+}
 
 }  // namespace
 
@@ -66,55 +75,55 @@ TEST_F(CheckpointFile, RealCheckpointRestores) {
 }
 
 TEST_F(CheckpointFile, NotJsonGivesOneLine) {
-  EXPECT_TRUE(has(error_of(""), "c.json: not a valid checkpoint (JSON): "));
-  EXPECT_TRUE(has(error_of("{\"best_x\": [1e999]}"), "not a valid checkpoint (JSON)"));
+  expect_has(error_of(""), "c.json: not a valid checkpoint (JSON): ");
+  expect_has(error_of("{\"best_x\": [1e999]}"), "not a valid checkpoint (JSON)");
   // The fuzzer's: a control character and bytes that are not UTF-8 where a number was.
-  EXPECT_TRUE(has(error_of(read(kCorpus + "regress_control_char.json")), "not a valid checkpoint (JSON)"));
-  EXPECT_TRUE(has(error_of("[\"\x1b[2J\n\xff\"]"), "c.json: "));
+  expect_has(error_of(read(kCorpus + "regress_control_char.json")), "not a valid checkpoint (JSON)");
+  expect_has(error_of("[\"\x1b[2J\n\xff\"]"), "c.json: ");
 }
 
 TEST_F(CheckpointFile, NanAndInfinityInTheStateNameTheField) {
   auto j = real;
   j["cmaes"]["state"]["sigma"] = "nan";
-  EXPECT_TRUE(has(error_of(j), "cmaes state: state.sigma must be finite and > 0")) << error_of(j);
+  expect_has(error_of_json(j), "cmaes state: state.sigma must be finite and > 0");
   j = real;
   j["cmaes"]["state"]["D"][0] = "inf";
-  EXPECT_TRUE(has(error_of(j), "state.D must be finite and > 0"));
+  expect_has(error_of_json(j), "state.D must be finite and > 0");
   j = real;
   j["best_cost"] = nullptr;   // how nlohmann writes a NaN or infinite double
-  j["best_x"] = std::vector<double>(20, 0.3);
-  EXPECT_TRUE(has(error_of(j), "best_cost must be a finite number"));
+  j["best_x"] = start_values();
+  expect_has(error_of_json(j), "best_cost must be a finite number");
   j = real;
   j["busy_s"] = -1.0;
-  EXPECT_TRUE(has(error_of(j), "busy_s must be >= 0"));
+  expect_has(error_of_json(j), "busy_s must be >= 0");
 }
 
 TEST_F(CheckpointFile, FieldsOutsideTheirRangeNameTheField) {
   auto j = real;
   j["stage"] = 1e300;   // nlohmann's get<int>() of it would be undefined behaviour
-  EXPECT_TRUE(has(error_of(j), "stage must be a whole number in [0, 1]"));
+  expect_has(error_of_json(j), "stage must be a whole number in [0, 2]");
   j["stage"] = 5;
-  EXPECT_TRUE(has(error_of(j), "stage must be a whole number"));
+  expect_has(error_of_json(j), "stage must be a whole number");
   j = real;
   j["best_x"] = {0.5};
-  EXPECT_TRUE(has(error_of(j), "best_x must be empty or have 20 entries"));
+  expect_has(error_of_json(j), "best_x must be empty or have 20 entries");
   j["best_x"] = std::vector<double>(20, 1e308);
-  EXPECT_TRUE(has(error_of(j), "best_x[0] is outside the bounds of gait.cycle_fore_s"));
+  expect_has(error_of_json(j), "best_x[0] is outside the bounds of gait.cycle_fore_s");
   j = real;
   j["free"] = {"gait.cycle_fore_s"};
-  EXPECT_TRUE(has(error_of(j), "free parameters differ"));
+  expect_has(error_of_json(j), "free parameters differ");
   j["free"] = 7;
-  EXPECT_TRUE(has(error_of(j), "free parameters differ"));
+  expect_has(error_of_json(j), "free parameters differ");
   j = real;
   j["cmaes"]["problem"]["upper"][0] = "0x1p+5";
-  EXPECT_TRUE(has(error_of(j), "cmaes.problem's bounds differ"));
+  expect_has(error_of_json(j), "cmaes.problem's bounds differ");
   j = real;
   j["cmaes"]["options"]["max_evaluations"] = 1000000000000LL;
-  EXPECT_TRUE(has(error_of(j), "cmaes.options.max_evaluations must be in [1, 10000000]"));
-  EXPECT_TRUE(has(error_of(nlohmann::json::array()), "the checkpoint must be a JSON object"));
+  expect_has(error_of_json(j), "cmaes.options.max_evaluations must be in [1, 10000000]");
+  expect_has(error_of_json(nlohmann::json::array()), "the checkpoint must be a JSON object");
   j = real;
   j.erase("cmaes");
-  EXPECT_TRUE(has(error_of(j), "the checkpoint has no cmaes"));
+  expect_has(error_of_json(j), "the checkpoint has no cmaes");
 }
 
 TEST_F(CheckpointFile, RestoreFileNamesTheFile) {
@@ -124,7 +133,7 @@ TEST_F(CheckpointFile, RestoreFileNamesTheFile) {
       ADD_FAILURE() << path;
     } catch (const optimize::CmaesError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
-      EXPECT_TRUE(has(e.what(), part)) << e.what();
+      expect_has(e.what(), part);
     }
   };
   expect(PRONK_SOURCE_DIR, "is a directory, expected pronk optimize checkpoint");
@@ -132,4 +141,10 @@ TEST_F(CheckpointFile, RestoreFileNamesTheFile) {
   expect("/dev/zero", "is larger than 256 MiB");
   opt.restore_file(kCorpus + "pronk_start_1gen.json");
   EXPECT_EQ(opt.stage(), 1);
+}
+
+TEST_F(CheckpointFile, DeepNestingGivesOneLine) {
+  // Copying a 200000-deep nlohmann value recurses once per level: refused before parsing.
+  expect_has(error_of("{\"cmaes\": " + std::string(200000, '[') + std::string(200000, ']') + "}"),
+             "c.json: not a checkpoint: arrays and objects nest deeper than 64 levels");
 }

@@ -66,5 +66,20 @@ TEST(PresetOutsideData, DeepNestingGivesOneLine) {
   EXPECT_NE(error_of(corpus_file("regress_deep_nesting.json")), "");
   // Far deeper than the corpus keeps (it would slow the fuzzer): no stack overflow either.
   const std::string deep = R"({"schema": 1, "motion": )" + std::string(200000, '[') + std::string(200000, ']') + "}";
-  EXPECT_NE(error_of(deep), "");
+  EXPECT_NE(error_of(deep).find("nest deeper than 64 levels"), std::string::npos);
+}
+
+TEST(PresetOutsideData, HugeFilesAndFoldersGiveOneLine) {
+  const auto message_of = [](const std::string& path) {
+    try {
+      preset::load(path);
+    } catch (const preset::PresetError& e) {
+      EXPECT_EQ(e.errors().size(), 1u);
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << path;
+    return std::string();
+  };
+  EXPECT_EQ(message_of("/dev/zero"), "/dev/zero: is larger than 64 MiB, more than any preset file");
+  EXPECT_EQ(message_of(PRONK_SOURCE_DIR), std::string(PRONK_SOURCE_DIR) + ": is a directory, expected preset file");
 }
