@@ -20,6 +20,10 @@ option(PRONK_TSAN "Build with ThreadSanitizer: the threaded code and its tests o
 if(PRONK_TSAN AND PRONK_SANITIZE)
   message(FATAL_ERROR "PRONK_TSAN and PRONK_SANITIZE cannot be combined: ThreadSanitizer excludes AddressSanitizer")
 endif()
+# The libFuzzer build (tests/fuzz/, scripts/test builds it in build-fuzz/ with clang and
+# PRONK_CORE_ONLY): the libraries get coverage instrumentation and ASan + UBSan, the
+# fuzz_* targets link libFuzzer's main; the normal test suite is not built there.
+option(PRONK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(PRONK_SANITIZE)
@@ -29,6 +33,14 @@ endif()
 if(PRONK_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+if(PRONK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PRONK_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(PkgConfig REQUIRED)

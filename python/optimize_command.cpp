@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "command/optimize.h"
+#include "optimize/history_csv.h"
 #include "convert.h"
 #include "errors.h"
 
@@ -53,11 +54,12 @@ py::dict history_arrays(const optimize::GaitOptimizer& opt) {
   d["fell"] = column<bool>(h, [](const auto& r) { return r.fell; });
   d["flight_fraction"] = column<double>(h, [](const auto& r) { return r.flight_fraction; });
   d["mean_speed_mps"] = column<double>(h, [](const auto& r) { return r.mean_speed_mps; });
-  if (!h.empty())
-    for (const auto& term : h.front().cost.terms) {
-      const std::string name = term.first;
-      d[py::str("term." + name)] = column<double>(h, [&name](const auto& r) { return r.cost.terms.at(name); });
-    }
+  // The history CSV's term columns (a term a record lacks is 0 there too).
+  for (const std::string& name : optimize::history_term_names())
+    d[py::str("term." + name)] = column<double>(h, [&name](const auto& r) {
+      const auto it = r.cost.terms.find(name);
+      return it == r.cost.terms.end() ? 0.0 : it->second;
+    });
   const auto names = opt.space().free_names();
   for (std::size_t k = 0; k < names.size(); ++k)
     d[py::str(names[k])] = column<double>(h, [k](const auto& r) { return r.x[static_cast<Eigen::Index>(k)]; });

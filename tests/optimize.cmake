@@ -9,3 +9,7 @@ pronk_add_test(test_param_space UNIT SOURCES optimize/test_param_space.cpp LIBS 
 # minutes there and add no other threading.
 pronk_add_test(test_gait_optimizer TSAN SOURCES optimize/test_gait_optimizer.cpp LIBS pronk_optimize
                TSAN_FILTER "GaitOptimizer.NoCandidate*:GaitOptimizer.Curriculum*")
+# The readers of outside data: checkpoints (--resume) and the history CSV (pronk plot),
+# with the fuzzer's findings (tests/fuzz/corpus/) as regression inputs.
+pronk_add_test(test_checkpoint_file UNIT SOURCES optimize/test_checkpoint_file.cpp LIBS pronk_optimize pronk_preset)
+pronk_add_test(test_history_csv UNIT SOURCES optimize/test_history_csv.cpp LIBS pronk_optimize)

@@ -159,19 +159,23 @@ TEST(WriteFaults, KilledAtRandomMomentsTheRunStaysWholeAndEndsAsIfNeverKilled) {
   const fs::path dir = fs::temp_directory_path() / ("pronk_kill_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string base = "optimize --preset " + kPreset + kFree + "--evals 36 --quiet ";
+  const std::string base = "optimize --preset " + kPreset + kFree + "--evals 60 --quiet ";
+  const auto ref_start = std::chrono::steady_clock::now();
   auto r = run_pronk(base + "--out " + (dir / "ref.json").string() + " --checkpoint " + (dir / "ref_ck.json").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto expected = preset::load(dir / "ref.json");
+  // Kills at 10-40 % of an uninterrupted run's time, however fast this machine is today:
+  // each start gets some generations done, and the run is killed several times.
+  const double ref_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ref_start).count();
 
   const fs::path out = dir / "best.json", checkpoint = dir / "ck.json", history = dir / "h.csv";
   std::mt19937 rng(20261217);
-  std::uniform_int_distribution<int> wait_ms(30, 900);
+  std::uniform_real_distribution<double> wait_ms(0.1 * ref_ms, 0.4 * ref_ms);
   int kills = 0;
   for (int attempt = 0; attempt < 40 && kills < 12; ++attempt) {
     std::vector<std::string> args = {pronk_exe(), "optimize", "--preset", kPreset, "--free", "control.vmc.kp_pitch=50,800",
                                      "--free", "control.vmc.kd_pitch=1,40", "--seconds", "0.5", "--threads", "2",
-                                     "--evals", "36", "--quiet", "--out", out.string(), "--checkpoint",
+                                     "--evals", "60", "--quiet", "--out", out.string(), "--checkpoint",
                                      checkpoint.string(), "--history", history.string()};
     if (fs::exists(checkpoint)) args.insert(args.end(), {"--resume", checkpoint.string()});
     const pid_t pid = ::fork();
@@ -185,7 +189,7 @@ TEST(WriteFaults, KilledAtRandomMomentsTheRunStaysWholeAndEndsAsIfNeverKilled) {
       ::execv(argv[0], argv.data());
       ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms(rng)));
+    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(wait_ms(rng)));
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == 0) {
       ::kill(pid, SIGKILL);
@@ -210,7 +214,7 @@ TEST(WriteFaults, KilledAtRandomMomentsTheRunStaysWholeAndEndsAsIfNeverKilled) {
     ASSERT_EQ(r.status, 0) << r.err;
   }
   EXPECT_TRUE(preset::load(out).setup() == expected.setup()) << "after " << kills << " kills the run ended elsewhere";
-  std::vector<int> want(36);
+  std::vector<int> want(60);
   std::iota(want.begin(), want.end(), 1);
   EXPECT_EQ(history_rows(history), want);
   EXPECT_TRUE(hidden_files(dir).empty()) << hidden_files(dir).front();
