@@ -123,7 +123,7 @@ CostHistory parse_history(std::string_view text, const std::string& source) {
 CostHistory read_history(const std::filesystem::path& path) {
   std::string text;
   try {
-    text = io::read_file(path, kMaxHistoryBytes, "pronk optimize history");
+    text = io::read_text_file(path, kMaxHistoryBytes, "pronk optimize history");
   } catch (const io::IoError& e) {
     throw HistoryError(e.what());
   }

@@ -41,6 +41,24 @@ TEST(ReadFile, ReadsTheBytes) {
   EXPECT_EQ(io::read_file(path, 100, "test file"), std::string("x\0y\n", 4));
 }
 
+// A text reader stops at the first NUL byte: /dev/zero is refused at once, not after the cap.
+TEST(ReadFile, ATextReaderRefusesNulBytesAtOnce) {
+  const auto path = temp_dir() / "b.txt";
+  std::ofstream(path, std::ios::binary) << std::string("evaluation\n\0x", 13);
+  try {
+    io::read_text_file(path, 100, "pronk optimize history");
+    ADD_FAILURE() << "no error";
+  } catch (const io::IoError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": holds a NUL byte at byte 11, expected a text pronk optimize history");
+  }
+  try {
+    io::read_text_file("/dev/zero", std::size_t{4} << 30, "pronk optimize history");
+    ADD_FAILURE() << "no error for /dev/zero";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: holds a NUL byte at byte 0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ReadFile, RefusesFoldersMissingFilesAndFilesOverTheCap) {
   const auto expect_error = [](const std::filesystem::path& p, std::size_t cap, const std::string& part) {
     try {
