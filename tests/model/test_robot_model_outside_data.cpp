@@ -2,6 +2,8 @@
 // refusal is one line naming the file, whatever bytes the file holds.
 #include <gtest/gtest.h>
 
+#include "fuzz_corpus.h"
+
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -45,13 +47,7 @@ TEST(RobotModelOutsideData, HugeFileGivesOneLine) {
 }
 
 namespace {
-std::string corpus_file(const std::string& name) {
-  std::ifstream in(std::string(PRONK_SOURCE_DIR) + "/tests/fuzz/corpus/urdf/" + name, std::ios::binary);
-  EXPECT_TRUE(in) << name;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string corpus_file(const std::string& name) { return pronk::test::fuzz_corpus_file("urdf", name); }
 }  // namespace
 
 // The fuzzer's finding: a box of size 0 was accepted (and reached Bullet and the renderer).

@@ -3,6 +3,8 @@
 // tests/fuzz/corpus/history/regress_* inputs are the fuzzer's (tests/fuzz/fuzz_history.cpp).
 #include <gtest/gtest.h>
 
+#include "fuzz_corpus.h"
+
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -17,13 +19,7 @@ namespace {
 
 const std::string kHeader = "evaluation,generation,stage,cost,fell,flight_fraction,mean_speed_mps\n";
 
-std::string corpus_file(const std::string& name) {
-  std::ifstream in(std::string(PRONK_SOURCE_DIR) + "/tests/fuzz/corpus/history/" + name, std::ios::binary);
-  EXPECT_TRUE(in) << name;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string corpus_file(const std::string& name) { return pronk::test::fuzz_corpus_file("history", name); }
 
 std::string error_of(const std::string& text) {
   try {

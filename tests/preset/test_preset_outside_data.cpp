@@ -3,6 +3,8 @@
 // not one readable line. Each must give a PresetError whose every message is one line.
 #include <gtest/gtest.h>
 
+#include "fuzz_corpus.h"
+
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -13,13 +15,7 @@ using namespace pronk;
 
 namespace {
 
-std::string corpus_file(const std::string& name) {
-  std::ifstream in(std::string(PRONK_SOURCE_DIR) + "/tests/fuzz/corpus/preset/" + name, std::ios::binary);
-  EXPECT_TRUE(in) << name;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string corpus_file(const std::string& name) { return pronk::test::fuzz_corpus_file("preset", name); }
 
 // The one message of parsing `text`, which must fail with one readable line.
 std::string error_of(const std::string& text) {
