@@ -100,15 +100,17 @@ def test_the_gil_is_released_during_a_rollout(pronk):
     t.start()
     try:
         start = time.monotonic()
-        pronk.rollout(PRESETS / "trot.json", seconds=1.0)
+        # 10 s of gait: long enough (about 0.4 s here unloaded, 40 ms for 1 s) that a
+        # ticker held off by the GIL would miss dozens of its 5 ms ticks.
+        pronk.rollout(PRESETS / "trot.json", seconds=10.0)
         end = time.monotonic()
     finally:
         done.set()
         t.join()
     during = [x for x in ticks if start < x < end]
     # Holding the GIL, the roll-out would stop the ticker for its whole length.
-    assert end - start > 0.05
-    assert len(during) >= 5, f"{len(during)} ticks in {end - start:.2f} s"
+    assert end - start > 0.1, "the roll-out was too short to tell"
+    assert len(during) >= 10, f"{len(during)} ticks in {end - start:.2f} s"
 
 
 def test_the_issues_check_from_a_shell(tmp_path):
