@@ -233,13 +233,16 @@ int run_optimize(const OptimizeOptions& opt) {
   // Where a run stopped by a fault continues from: the checkpoint of its last finished
   // generation (none yet: the one it resumed from, if any).
   std::string resumable = opt.resume;
+  // SIGTERM, in an MPI job of several ranks, says where to resume.
+  std::optional<ScopedSignal> sigint, sigterm;
+  // A fault ends the run: the default signal handling is back before it says so.
   auto on_fault = [&](const std::exception& e) {
+    sigint.reset();
+    sigterm.reset();
     std::fprintf(stderr, "pronk optimize: %s; the run stops after %d roll-outs\npronk optimize: %s\n", e.what(),
                  optimizer->evaluations(), resume_advice(resumable).c_str());
     return 1;
   };
-  // SIGTERM, in an MPI job of several ranks, says where to resume.
-  std::optional<ScopedSignal> sigint, sigterm;
   const bool several_ranks = farm && farm->ranks() > 1;
   if (several_ranks) {
     prepare_sigterm_message(resumable);
@@ -256,7 +259,6 @@ int run_optimize(const OptimizeOptions& opt) {
   try {
     start_cost = optimizer->start_cost().total;
   } catch (const parallel::FarmError& e) {
-    sigterm.reset();
     return on_fault(e);
   }
   if (!opt.quiet) std::printf("start cost %.5g\n", start_cost);
@@ -276,7 +278,6 @@ int run_optimize(const OptimizeOptions& opt) {
     try {
       r = optimizer->step();
     } catch (const parallel::FarmError& e) {
-      sigterm.reset();
       return on_fault(e);
     }
     try {
@@ -286,8 +287,6 @@ int run_optimize(const OptimizeOptions& opt) {
       written = optimizer->history().size();
       io::write_file_atomically(checkpoint, optimizer->save().dump());
     } catch (const io::IoError& e) {
-      sigint.reset();
-      sigterm.reset();
       return on_fault(e);
     }
     if (several_ranks && resumable != checkpoint) prepare_sigterm_message(checkpoint);
