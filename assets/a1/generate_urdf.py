@@ -5,6 +5,7 @@ Every number below is copied from a published description (README.md next to thi
 lists each one and where it comes from). The URDF is committed; this script documents the
 figures and regenerates the file after a change: python3 assets/a1/generate_urdf.py
 """
+import math
 import os
 
 # Inertial figures, each: mass [kg], CoM in the link frame [m], inertia about the CoM
@@ -89,8 +90,6 @@ def merged(a, b):
 
 def knee_clearance(knee):
     """Smallest gap [m] between the thigh and calf boxes (in the x-z plane) at this knee angle."""
-    import math
-
     def box(cx, cz, half_len, half_w, angle):
         # Corners of a segment box whose long axis points along (sin a, -cos a) from the knee.
         ux, uz = math.sin(angle), -math.cos(angle)
