@@ -19,6 +19,7 @@ add_executable(pronk
   cli_stress.cpp
   cli_optimize.cpp
   cli_plot.cpp
+  cli_new.cpp
   cli_gait.cpp
   cli_render.cpp
   cli_gui.cpp

@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command/eval.h"
+#include "command/robot.h"
 #include "commands.h"
 #include "gait/classify.h"
 #include "io/atomic_file.h"
@@ -26,9 +28,10 @@ struct EvalOptions {
   bool json = false;
   bool noise = false;
   std::string trace;
+  std::string robot;
 };
 
-void print_text(const std::string& source, const preset::Preset& p, const rollout::RolloutMetrics& m,
+void print_text(const std::string& source, const model::RobotModel& robot, const preset::Preset& p, const rollout::RolloutMetrics& m,
                 const optimize::CostBreakdown& cost, const std::vector<std::string>& limits) {
   std::printf("preset     %s (%s)\n", source.c_str(), std::string(gait::class_name(gait::classify(p.gait))).c_str());
   if (p.description.find("simulation only") != std::string::npos)
@@ -61,10 +64,12 @@ void print_text(const std::string& source, const preset::Preset& p, const rollou
   }
   std::printf("\npeaks      joint speed %.1f rad/s, power %.0f W, torque %.1f Nm\n", m.peak_joint_speed_radps,
               m.peak_power_w, m.peak_torque_nm);
-  std::printf("clamps     %s\n", rollout::clamp_report(m).c_str());
+  std::printf("clamps     %s\n", rollout::clamp_report(robot, m).c_str());
   if (limits.empty()) {
-    std::printf("limits     within StarlETH's limits: controller clamp 20 Nm, drives 30 Nm and 10 rad/s, 180 W,"
-                " joint range\n");
+    const auto& f = robot.figures();
+    std::printf("limits     within %s's limits: controller clamp %g Nm, drives %g Nm and %g rad/s, %g W, joint range\n",
+                robot.name().c_str(), f.controller_clamp_nm, robot.effort_limits().maxCoeff(),
+                robot.velocity_limits().maxCoeff(), f.power_limit_w);
   } else {
     for (const auto& l : limits) std::printf("limits     exceeds %s\n", l.c_str());
   }
@@ -83,13 +88,15 @@ int run_eval(const EvalOptions& opt) {
     return 1;
   }
   command::EvalRequest request{opt.seconds, opt.noise, {}};
+  std::optional<model::RobotModel> loaded;
   try {
     command::check_eval_request(request);
+    loaded = command::load_robot(command::robot_dir_for(opt.robot, p, opt.preset));
   } catch (const command::CommandError& e) {
     std::fprintf(stderr, "pronk eval: %s\n", e.what());
     return 1;
   }
-  const model::RobotModel robot = model::RobotModel::load_default();
+  const model::RobotModel& robot = *loaded;
   rollout::TraceRecorder trace;
   if (!opt.trace.empty()) {
     try {
@@ -112,7 +119,7 @@ int run_eval(const EvalOptions& opt) {
   if (opt.json)
     std::cout << command::eval_json(ev).dump(2) << "\n";
   else
-    print_text(opt.preset, p, ev.metrics, ev.cost, ev.limits);
+    print_text(opt.preset, robot, p, ev.metrics, ev.cost, ev.limits);
   return 0;
 }
 
@@ -125,6 +132,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait after the settle phase (default 20)");
   cmd->add_flag("--json", opt->json, "Machine-readable output (keys in design.md)");
   cmd->add_flag("--noise", opt->noise, "Add robot-like sensor noise (0.01 rad, 0.05 rad/s, 1 cm)");
+  add_robot_option(cmd, opt->robot);
   cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_eval(*opt)); });
 }

@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 
 struct GuiArgs {
   std::string preset = "walking_trot";
+  std::string robot;
   std::string size = "1280x720";
   int frames = 0;
   std::string screenshot;
@@ -77,6 +78,7 @@ int run(const GuiArgs& a) {
   o.optimize = a.optimize;
   o.optimizer_threads = a.threads;
   o.optimizer_budget = a.budget;
+  o.robot = a.robot;
   return gui::run_gui_window(o);
 }
 
@@ -86,6 +88,7 @@ void add_gui_command(CLI::App& app) {
   auto args = std::make_shared<GuiArgs>();
   CLI::App* cmd = app.add_subcommand("gui", "the interactive window (also what `pronk` alone opens)");
   cmd->add_option("--preset", args->preset, "preset file or name in presets/ (default walking_trot)");
+  add_robot_option(cmd, args->robot);
   cmd->add_option("--size", args->size, "window size WIDTHxHEIGHT (default 1280x720)");
   cmd->add_option("--frames", args->frames, "close after N frames (for scripts)");
   cmd->add_option("--screenshot", args->screenshot, "write the last frame as a PNG (with --frames)");

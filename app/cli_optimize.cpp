@@ -15,11 +15,13 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "command/optimize.h"
+#include "command/robot.h"
 #include "commands.h"
 #include "farm.h"
 #include "io/atomic_file.h"
@@ -92,6 +94,7 @@ struct OptimizeOptions {
   std::string checkpoint;
   bool quiet = false;
   bool list = false;
+  std::string robot;
 };
 
 std::string duration(double s) {
@@ -178,12 +181,12 @@ int list_parameters(const preset::Preset& start, const OptimizeOptions& opt) {
 }
 
 int run_optimize(const OptimizeOptions& opt) {
-  if (is_worker_rank()) return serve_farm("optimize", opt.preset, opt.threads);
+  if (is_worker_rank()) return serve_farm("optimize", opt.preset, opt.threads, farm_robot_dir(opt.robot, opt.preset));
   // Rank 0 of an MPI job: the handshake comes first, so that every later way out (a bad
   // preset, say) tells the workers to stop as the farm goes.
   std::unique_ptr<parallel::Coordinator> farm;
   try {
-    farm = start_farm("optimize", opt.preset, opt.threads);
+    farm = start_farm("optimize", opt.preset, opt.threads, farm_robot_dir(opt.robot, opt.preset));
   } catch (const parallel::FarmError& e) {
     std::fprintf(stderr, "pronk optimize: %s\n", e.what());
     return 1;
@@ -197,7 +200,9 @@ int run_optimize(const OptimizeOptions& opt) {
   }
   if (opt.list) return list_parameters(start, opt);
   optimize::OptimizationSettings settings;
+  std::optional<model::RobotModel> loaded;
   try {
+    loaded = command::load_robot(command::robot_dir_for(opt.robot, start, opt.preset));
     settings = command::optimize_settings(start, opt.preset, {opt.free, opt.evals, opt.seed, opt.seconds});
   } catch (const command::CommandError& e) {
     std::fprintf(stderr, "pronk optimize: %s\n", e.what());
@@ -214,7 +219,7 @@ int run_optimize(const OptimizeOptions& opt) {
     return 1;
   }
 
-  const model::RobotModel robot = model::RobotModel::load_default();
+  const model::RobotModel& robot = *loaded;
   std::unique_ptr<optimize::GaitOptimizer> optimizer;
   try {
     optimizer = std::make_unique<optimize::GaitOptimizer>(robot, start.setup(), settings, opt.threads, farm.get());
@@ -303,7 +308,9 @@ int run_optimize(const OptimizeOptions& opt) {
   sigint.reset();
   sigterm.reset();
 
-  const preset::Preset best = command::best_preset(start, opt.preset, settings, *optimizer, start_cost, PRONK_VERSION);
+  preset::Preset best = command::best_preset(start, opt.preset, settings, *optimizer, start_cost, PRONK_VERSION);
+  // The gait is for the robot it was found on: a --robot becomes the preset's own field.
+  if (!opt.robot.empty()) best.robot = command::robot_field_for(robot.source_dir(), out);
   try {
     preset::save(best, out);
   } catch (const preset::PresetError& e) {
@@ -329,6 +336,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "CMA-ES seed (default: the preset's)");
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per roll-out (default: the preset's)");
   cmd->add_option("--out", opt->out, "Where to write the best preset (default optimized.json)");
+  add_robot_option(cmd, opt->robot);
   cmd->add_option("--history", opt->history, "CSV of every roll-out's cost, terms and parameters");
   cmd->add_option("--checkpoint", opt->checkpoint, "Checkpoint written after each generation (default OUT.checkpoint.json)");
   cmd->add_option("--resume", opt->resume, "Continue from a checkpoint");

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "command/robot.h"
 #include "command/stress.h"
 #include "commands.h"
 #include "farm.h"
@@ -27,6 +29,7 @@ struct StressCliOptions {
   double seconds = 10.0;
   std::vector<std::string> only;
   std::string trace;
+  std::string robot;
 };
 
 // `workers` ("3 ranks x 2 threads") only in an MPI job.
@@ -63,10 +66,10 @@ int write_trace_of_scenario(const model::RobotModel& robot, const preset::Preset
 }
 
 int run_stress_cli(const StressCliOptions& o) {
-  if (is_worker_rank()) return serve_farm("stress", o.preset, o.threads);
+  if (is_worker_rank()) return serve_farm("stress", o.preset, o.threads, farm_robot_dir(o.robot, o.preset));
   std::unique_ptr<parallel::Coordinator> farm;   // rank 0 of an MPI job; see cli_optimize.cpp
   try {
-    farm = start_farm("stress", o.preset, o.threads);
+    farm = start_farm("stress", o.preset, o.threads, farm_robot_dir(o.robot, o.preset));
   } catch (const parallel::FarmError& e) {
     std::fprintf(stderr, "pronk stress: %s\n", e.what());
     return 1;
@@ -80,14 +83,16 @@ int run_stress_cli(const StressCliOptions& o) {
   }
   const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only, farm.get()};
   std::vector<rollout::Scenario> scenarios;
+  std::optional<model::RobotModel> loaded;
   try {
+    loaded = command::load_robot(command::robot_dir_for(o.robot, p, o.preset));
     command::check_stress_options(options);
-    scenarios = command::stress_scenarios(p.setup(), options);
+    scenarios = command::stress_scenarios(p.setup(), options, loaded->figures());
   } catch (const command::CommandError& e) {
     std::fprintf(stderr, "pronk stress: %s\n", e.what());
     return 1;
   }
-  const model::RobotModel robot = model::RobotModel::load_default();
+  const model::RobotModel& robot = *loaded;
   if (!o.trace.empty()) {
     if (scenarios.size() != 1) {
       std::fprintf(stderr, "pronk stress: --trace needs exactly one scenario (--only NAME), got %zu\n",
@@ -123,6 +128,7 @@ void add_stress_command(CLI::App& app) {
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per scenario (default 10)");
   cmd->add_option("--only", opt->only, "Run only these scenarios (names as in the table; repeat or comma-separate)")
       ->delimiter(',');
+  add_robot_option(cmd, opt->robot);
   cmd->add_option("--trace", opt->trace, "With one --only scenario: write its telemetry CSV (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_stress_cli(*opt)); });
 }

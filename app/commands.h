@@ -15,7 +15,15 @@ void add_eval_command(CLI::App& app);
 void add_stress_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_new_command(CLI::App& app);
 void add_gui_command(CLI::App& app);
+// --robot DIR on a command that rolls out (eval, stress, optimize, render, gui).
+inline void add_robot_option(CLI::App* cmd, std::string& robot) {
+  cmd->add_option("--robot", robot,
+                  "Robot folder with a robot.json (assets/a1) or a shipped robot's name; default: the preset's "
+                  "\"robot\" field, else StarlETH");
+}
+
 // The GUI with its default options, for `pronk` without a subcommand.
 int run_gui_default();
 

@@ -15,6 +15,7 @@
 
 #include "command/error.h"
 #include "gait/classify.h"
+#include "command/robot.h"
 #include "model/robot_model.h"
 #include "render/atomic_file.h"
 #include "render/camera.h"
@@ -75,6 +76,11 @@ bool has_extension(const std::string& path, const char* ext) {
   std::string e = fs::path(path).extension().string();
   for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e == ext;
+}
+
+// Fore-aft extent of a robot seen from a camera: hip to hip plus a leg.
+double robot_size_m(const model::RobotModel& m) {
+  return m.leg(0).hip.x() - m.leg(2).hip.x() + m.max_reach(0) + m.leg(0).segment_lengths_m[0];
 }
 
 }  // namespace
@@ -145,8 +151,8 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
 
   model::RobotModel robot;
   try {
-    robot = model::RobotModel::load_default();
-  } catch (const model::ModelError& e) {
+    robot = command::load_robot(command::robot_dir_for(opt.robot, *preset, opt.preset));
+  } catch (const command::CommandError& e) {
     fail(e.what());
   }
 
@@ -192,7 +198,16 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
                    gait_label.c_str(), source->description().c_str(), frames, width, height, opt.fps,
                    render::gl_renderer_string().c_str());
 
-    render::FollowCamera camera(*view);
+    // The named views frame StarlETH; another robot is framed at its own size (a ratio of
+    // exactly 1 for StarlETH, whose pictures stay as they were).
+    render::CameraView framed = *view;
+    double target_height = 0.3;
+    if (opt.camera.find(',') == std::string::npos) {
+      const double k = robot_size_m(robot) / robot_size_m(model::RobotModel::load_default());
+      framed.distance_m *= k;
+      target_height *= k;
+    }
+    render::FollowCamera camera(framed, target_height);
     render::SceneOptions scene_options;
     scene_options.force_arrows = opt.forces;
     scene_options.foot_trails = opt.trails;

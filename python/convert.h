@@ -15,8 +15,9 @@ inline pybind11::object to_python(const nlohmann::ordered_json& j) {
   return pybind11::module_::import("json").attr("loads")(j.dump());
 }
 
-// The shipped StarlETH model, loaded on first use (with the GIL held, so once).
-const model::RobotModel& robot();
+// The robot a call runs: its robot= keyword (a folder or a shipped robot's name), else the
+// preset's "robot" field, else StarlETH; the CLI's rule (command/robot.h).
+model::RobotModel robot_of(const PresetObject& preset, const std::string& robot);
 
 // A file name given as str or os.PathLike (pathlib.Path); anything else raises TypeError,
 // as open() would.

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "command/robot.h"
 #include "convert.h"
 #include "errors.h"
 #include "preset_object.h"
@@ -18,9 +19,8 @@ void register_rollout_commands(py::module_& m);
 void register_optimize_command(py::module_& m);
 void register_render_command(py::module_& m);
 
-const model::RobotModel& robot() {
-  static const model::RobotModel model = model::RobotModel::load_default();
-  return model;
+model::RobotModel robot_of(const PresetObject& p, const std::string& robot) {
+  return command::load_robot(command::robot_dir_for(robot, p.preset, p.source));
 }
 
 PresetObject as_preset(const py::handle& preset_or_path) {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "command/optimize.h"
+#include "command/robot.h"
 #include "optimize/history_csv.h"
 #include "convert.h"
 #include "errors.h"
@@ -67,12 +68,13 @@ py::dict history_arrays(const optimize::GaitOptimizer& opt) {
 }
 
 py::dict optimize_preset(const py::handle& preset_or_path, int evals, double seconds, long long seed,
-                         const std::vector<std::string>& free, int threads, const py::object& callback) {
+                         const std::vector<std::string>& free, int threads, const py::object& callback,
+                         const std::string& robot) {
   const PresetObject start = as_preset(preset_or_path);
   start.validate();
   const optimize::OptimizationSettings settings =
       command::optimize_settings(start.preset, start.source, {free, evals, seed, seconds});
-  const model::RobotModel& model = robot();
+  const model::RobotModel model = robot_of(start, robot);
   std::unique_ptr<optimize::GaitOptimizer> opt;
   double start_cost = 0.0;
   bool stopped = false;
@@ -98,6 +100,7 @@ py::dict optimize_preset(const py::handle& preset_or_path, int evals, double sec
   }
   PresetObject best{command::best_preset(start.preset, start.source, settings, *opt, start_cost, PRONK_VERSION),
                     "optimized from " + start.source};
+  if (!robot.empty()) best.preset.robot = command::robot_field_for(model.source_dir(), start.source);
   py::dict out;
   out["preset"] = best;
   out["best_cost"] = opt->best_cost();
@@ -116,7 +119,7 @@ py::dict optimize_preset(const py::handle& preset_or_path, int evals, double sec
 void register_optimize_command(py::module_& m) {
   m.def("optimize", &optimize_preset, py::arg("preset"), py::kw_only(), py::arg("evals") = 0,
         py::arg("seconds") = 0.0, py::arg("seed") = -1, py::arg("free") = std::vector<std::string>{},
-        py::arg("threads") = 0, py::arg("callback") = py::none(),
+        py::arg("threads") = 0, py::arg("callback") = py::none(), py::arg("robot") = "",
         "CMA-ES on the preset's free parameters, as `pronk optimize` (evals, seconds, seed: 0 or -1 keep the "
         "preset's; free: 'NAME' or 'NAME=LO,HI' entries replacing the preset's set). callback(report), if given, "
         "is called after every generation with a dict (generation, evaluations, budget, best_cost, median_cost, "

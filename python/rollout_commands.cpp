@@ -36,11 +36,12 @@ py::dict trace_arrays(const rollout::TraceRecorder& trace) {
   return out;
 }
 
-py::tuple rollout(const py::handle& preset_or_path, double seconds, const std::string& engine, bool noise, bool trace) {
+py::tuple rollout(const py::handle& preset_or_path, double seconds, const std::string& engine, bool noise, bool trace,
+                  const std::string& robot) {
   check_engine(engine);
   const PresetObject p = as_preset(preset_or_path);
   p.validate();
-  const model::RobotModel& model = robot();
+  const model::RobotModel model = robot_of(p, robot);
   rollout::TraceRecorder recorder;
   command::EvalRequest request{seconds, noise, {}};
   if (trace) request.on_step = [&recorder](const rollout::Simulation& s) { recorder.record(s); };
@@ -55,13 +56,13 @@ py::tuple rollout(const py::handle& preset_or_path, double seconds, const std::s
 }
 
 py::object stress(const py::handle& preset_or_path, double seconds, int seeds, int threads,
-                  const std::vector<std::string>& only) {
+                  const std::vector<std::string>& only, const std::string& robot) {
   const PresetObject p = as_preset(preset_or_path);
   p.validate();
-  const model::RobotModel& model = robot();
+  const model::RobotModel model = robot_of(p, robot);
   const rollout::StressOptions options{seconds, seeds, threads, only, nullptr};
   command::check_stress_options(options);
-  command::stress_scenarios(p.preset.setup(), options);   // an unknown --only name, before any roll-out
+  command::stress_scenarios(p.preset.setup(), options, model.figures());   // an unknown --only name, before any roll-out
   rollout::StressReport r;
   {
     py::gil_scoped_release release;
@@ -75,11 +76,12 @@ py::object stress(const py::handle& preset_or_path, double seconds, int seeds, i
 void register_rollout_commands(py::module_& m) {
   m.def("rollout", &rollout, py::arg("preset"), py::kw_only(), py::arg("seconds") = 20.0,
         py::arg("engine") = "bullet", py::arg("noise") = false, py::arg("trace") = false,
+        py::arg("robot") = "",
         "One closed-loop roll-out, as `pronk eval`: returns (metrics, trace). metrics is the `pronk eval "
         "--json` document as a dict; trace (with trace=True, else None) is {column: numpy array} with one value "
         "per control tick, the columns of `pronk eval --trace` (docs/telemetry.md) at full precision.");
   m.def("stress", &stress, py::arg("preset"), py::kw_only(), py::arg("seconds") = 10.0, py::arg("seeds") = 5,
-        py::arg("threads") = 0, py::arg("only") = std::vector<std::string>{},
+        py::arg("threads") = 0, py::arg("only") = std::vector<std::string>{}, py::arg("robot") = "",
         "The robustness suite, as `pronk stress`: returns the `pronk stress --json` document as a dict.");
 }
 

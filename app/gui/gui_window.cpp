@@ -1,5 +1,7 @@
 #include "gui/gui_window.h"
 
+#include "command/robot.h"
+
 #include <glad/gl.h>
 // glad first: GLFW must not include a GL header of its own.
 #define GLFW_INCLUDE_NONE
@@ -111,7 +113,13 @@ int run_gui_window(const GuiWindowOptions& opt) {
     std::fprintf(stderr, "pronk gui: %s\n", e.what());
     return 1;
   }
-  const model::RobotModel robot = model::RobotModel::load_default();
+  model::RobotModel robot;
+  try {
+    robot = pronk::command::load_robot(pronk::command::robot_dir_for(opt.robot, preset, opt.preset));
+  } catch (const pronk::command::CommandError& e) {
+    std::fprintf(stderr, "pronk gui: %s\n", e.what());
+    return 1;
+  }
 
   glfwSetErrorCallback(on_glfw_error);
   if (!glfwInit()) {

@@ -19,6 +19,9 @@ struct GuiWindowOptions {
   bool optimize = false;              // start the optimizer at once (with the preset's settings)
   int optimizer_threads = 1;
   int optimizer_budget = 0;           // > 0: overrides the preset's roll-out budget
+  // --robot (command/robot.h); empty: the opened preset's robot, else StarlETH. The robot
+  // is chosen when the window opens: presets opened later run on it.
+  std::string robot;
 };
 
 // Runs the window until it is closed. Returns the exit status: 0, or 1 with one sentence

@@ -10,7 +10,7 @@
     <inertial>
       <origin xyz="0.012731 0.002186 0.000515" rpy="0 0 0"/>
       <mass value="4.713"/>
-      <inertia ixx="0.01683993" ixy="8.3902e-05" ixz="0.000597679" iyy="0.056579028" iyz="2.5134e-05" izz="0.064713601"/>
+      <inertia ixx="0.01683993" ixy="0" ixz="0" iyy="0.056579028" iyz="0" izz="0.064713601"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -31,7 +31,7 @@
     <inertial>
       <origin xyz="-0.003311 -0.000635 3.1e-05" rpy="0 0 0"/>
       <mass value="0.696"/>
-      <inertia ixx="0.000469246" ixy="9.409e-06" ixz="-3.42e-07" iyy="0.00080749" iyz="4.66e-07" izz="0.000552929"/>
+      <inertia ixx="0.000469246" ixy="0" ixz="0" iyy="0.00080749" iyz="0" izz="0.000552929"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -43,7 +43,7 @@
     <inertial>
       <origin xyz="-0.003237 0.022327 -0.027326" rpy="0 0 0"/>
       <mass value="1.013"/>
-      <inertia ixx="0.005529065" ixy="-4.825e-06" ixz="0.000343869" iyy="0.005139339" iyz="-2.2448e-05" izz="0.001367788"/>
+      <inertia ixx="0.005529065" ixy="0" ixz="0" iyy="0.005139339" iyz="0" izz="0.001367788"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -64,7 +64,7 @@
     <inertial>
       <origin xyz="0.00472659292 0 -0.1319752566" rpy="0 0 0"/>
       <mass value="0.226"/>
-      <inertia ixx="0.003385566452" ixy="0" ixz="-0.0001674273534" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
+      <inertia ixx="0.003385566452" ixy="0" ixz="0" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
@@ -117,7 +117,7 @@
     <inertial>
       <origin xyz="-0.003311 0.000635 3.1e-05" rpy="0 0 0"/>
       <mass value="0.696"/>
-      <inertia ixx="0.000469246" ixy="-9.409e-06" ixz="-3.42e-07" iyy="0.00080749" iyz="-4.66e-07" izz="0.000552929"/>
+      <inertia ixx="0.000469246" ixy="0" ixz="0" iyy="0.00080749" iyz="0" izz="0.000552929"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -129,7 +129,7 @@
     <inertial>
       <origin xyz="-0.003237 -0.022327 -0.027326" rpy="0 0 0"/>
       <mass value="1.013"/>
-      <inertia ixx="0.005529065" ixy="4.825e-06" ixz="0.000343869" iyy="0.005139339" iyz="2.2448e-05" izz="0.001367788"/>
+      <inertia ixx="0.005529065" ixy="0" ixz="0" iyy="0.005139339" iyz="0" izz="0.001367788"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -150,7 +150,7 @@
     <inertial>
       <origin xyz="0.00472659292 0 -0.1319752566" rpy="0 0 0"/>
       <mass value="0.226"/>
-      <inertia ixx="0.003385566452" ixy="0" ixz="-0.0001674273534" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
+      <inertia ixx="0.003385566452" ixy="0" ixz="0" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
@@ -203,7 +203,7 @@
     <inertial>
       <origin xyz="0.003311 -0.000635 3.1e-05" rpy="0 0 0"/>
       <mass value="0.696"/>
-      <inertia ixx="0.000469246" ixy="-9.409e-06" ixz="3.42e-07" iyy="0.00080749" iyz="4.66e-07" izz="0.000552929"/>
+      <inertia ixx="0.000469246" ixy="0" ixz="0" iyy="0.00080749" iyz="0" izz="0.000552929"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -215,7 +215,7 @@
     <inertial>
       <origin xyz="-0.003237 0.022327 -0.027326" rpy="0 0 0"/>
       <mass value="1.013"/>
-      <inertia ixx="0.005529065" ixy="-4.825e-06" ixz="0.000343869" iyy="0.005139339" iyz="-2.2448e-05" izz="0.001367788"/>
+      <inertia ixx="0.005529065" ixy="0" ixz="0" iyy="0.005139339" iyz="0" izz="0.001367788"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -236,7 +236,7 @@
     <inertial>
       <origin xyz="0.00472659292 0 -0.1319752566" rpy="0 0 0"/>
       <mass value="0.226"/>
-      <inertia ixx="0.003385566452" ixy="0" ixz="-0.0001674273534" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
+      <inertia ixx="0.003385566452" ixy="0" ixz="0" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>
@@ -289,7 +289,7 @@
     <inertial>
       <origin xyz="0.003311 0.000635 3.1e-05" rpy="0 0 0"/>
       <mass value="0.696"/>
-      <inertia ixx="0.000469246" ixy="9.409e-06" ixz="3.42e-07" iyy="0.00080749" iyz="-4.66e-07" izz="0.000552929"/>
+      <inertia ixx="0.000469246" ixy="0" ixz="0" iyy="0.00080749" iyz="0" izz="0.000552929"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -301,7 +301,7 @@
     <inertial>
       <origin xyz="-0.003237 -0.022327 -0.027326" rpy="0 0 0"/>
       <mass value="1.013"/>
-      <inertia ixx="0.005529065" ixy="4.825e-06" ixz="0.000343869" iyy="0.005139339" iyz="2.2448e-05" izz="0.001367788"/>
+      <inertia ixx="0.005529065" ixy="0" ixz="0" iyy="0.005139339" iyz="0" izz="0.001367788"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -322,7 +322,7 @@
     <inertial>
       <origin xyz="0.00472659292 0 -0.1319752566" rpy="0 0 0"/>
       <mass value="0.226"/>
-      <inertia ixx="0.003385566452" ixy="0" ixz="-0.0001674273534" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
+      <inertia ixx="0.003385566452" ixy="0" ixz="0" iyy="0.003403441389" iyz="0" izz="4.385093753e-05"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.1" rpy="0 0 0"/>

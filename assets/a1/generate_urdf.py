@@ -117,12 +117,20 @@ def knee_clearance(knee):
 
 
 def inertial(body):
+    # pronk's Bullet multibody takes each link's inertia diagonal in the link frame, so the
+    # published products of inertia (at most a share of a link's largest moment
+    # that main() prints) are dropped and the moments about the link axes kept.
     (x, y, z), I = body["com"], body["inertia"]
     return (f'    <inertial>\n      <origin xyz="{num(x)} {num(y)} {num(z)}" rpy="0 0 0"/>\n'
             f'      <mass value="{num(body["mass"])}"/>\n'
-            f'      <inertia ixx="{num(I[0])}" ixy="{num(I[1])}" ixz="{num(I[2])}" '
-            f'iyy="{num(I[3])}" iyz="{num(I[4])}" izz="{num(I[5])}"/>\n'
+            f'      <inertia ixx="{num(I[0])}" ixy="0" ixz="0" '
+            f'iyy="{num(I[3])}" iyz="0" izz="{num(I[5])}"/>\n'
             f'    </inertial>\n')
+
+
+def product_share(body):
+    I = body["inertia"]
+    return max(abs(I[1]), abs(I[2]), abs(I[4])) / max(I[0], I[3], I[5])
 
 
 def visual(geometry, xyz="0 0 0", rpy="0 0 0", material="grey"):
@@ -214,6 +222,8 @@ def main():
     c = calf_with_foot
     print(f"wrote {path}")
     print(f"total mass {total:.4f} kg (trunk {num(TRUNK['mass'])} + 4 legs x {rounded(per_leg):g})")
+    share = max(product_share(b) for b in (TRUNK, HIP, THIGH, c))
+    print(f"products of inertia dropped: at most {100 * share:.1f} % of a link's largest moment")
     print(f"calf with foot: mass {num(c['mass'])} kg, CoM {tuple(num(v) for v in c['com'])}")
     for knee in (CALF_LIMITS[1], -1.8, -2.2, CALF_LIMITS[0]):
         print(f"thigh-calf box gap at knee {knee:+.3f} rad: {knee_clearance(knee) * 1000:+.1f} mm")

@@ -7,6 +7,8 @@ namespace pronk::actuate {
 
 ActuatorLimits ActuatorLimits::of(const model::RobotModel& model) {
   ActuatorLimits l;
+  l.controller_clamp_nm = model.figures().controller_clamp_nm;
+  l.power_limit_w = model.figures().power_limit_w;
   for (int j = 0; j < kNumJoints; ++j) {
     l.hardware_torque_nm[j] = model.joint(j).effort_nm;
     l.speed_limit_radps[j] = model.joint(j).velocity_radps;

@@ -17,9 +17,10 @@ void check_stress_options(const rollout::StressOptions& o) {
   }
 }
 
-std::vector<rollout::Scenario> stress_scenarios(const rollout::Setup& setup, const rollout::StressOptions& options) {
+std::vector<rollout::Scenario> stress_scenarios(const rollout::Setup& setup, const rollout::StressOptions& options,
+                                                const model::RobotFigures& figures) {
   try {
-    return rollout::stress_suite(setup, options);
+    return rollout::stress_suite(setup, options, figures);
   } catch (const std::invalid_argument& e) {
     throw CommandError(std::string("--only: ") + e.what());
   }

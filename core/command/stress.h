@@ -16,7 +16,8 @@ void check_stress_options(const rollout::StressOptions& options);
 
 // The suite's scenarios after options.only; throws CommandError ("--only: ...") for an
 // unknown name.
-std::vector<rollout::Scenario> stress_scenarios(const rollout::Setup& setup, const rollout::StressOptions& options);
+std::vector<rollout::Scenario> stress_scenarios(const rollout::Setup& setup, const rollout::StressOptions& options,
+                                                const model::RobotFigures& figures);
 
 // The `pronk stress --json` document; `preset` is the name the user gave.
 nlohmann::ordered_json stress_json(const std::string& preset, const rollout::StressReport& r);

@@ -66,19 +66,25 @@ LegJoints RobotModel::inverse_kinematics(int leg, const Vec3& foot_in_base, bool
   const Vec3 p = foot_in_base - L.hip;
   bool ok = true;
 
-  // HAA: the rest of the leg lies in the plane y = 0 of the hip link, so the HAA angle
-  // rotates that plane onto the foot: p_y = r sin(q0), p_z = -r cos(q0).
+  // HAA: the rest of the leg lies in the plane y = d of the hip link (d the HFE's lateral
+  // offset, 0 for StarlETH). In that link's frame the foot is at (., d, -h), h its depth
+  // below the HAA axis; rotating by q0 about x must give (p_y, p_z):
+  // p_y = d cos(q0) + h sin(q0), p_z = d sin(q0) - h cos(q0). With r^2 = p_y^2 + p_z^2 =
+  // d^2 + h^2, q0 = atan2(p_y, -p_z) - atan2(d, h).
+  const double d = L.lateral_offset_m;
   double r_yz = std::hypot(p.y(), p.z());
-  if (r_yz < 1e-9) {  // foot exactly on the HAA axis: any HAA angle; keep 0
-    r_yz = 1e-9;
+  if (r_yz < std::abs(d) + 1e-9) {  // foot on (or inside) the cylinder the offset sweeps
+    r_yz = std::abs(d) + 1e-9;
     ok = false;
   }
-  const double q0 = std::atan2(p.y(), -p.z());
+  // d == 0 (StarlETH) leaves h = r_yz and atan2(0, h) == 0: its angles are as before.
+  const double h = d == 0.0 ? r_yz : std::sqrt(r_yz * r_yz - d * d);
+  const double q0 = std::atan2(p.y(), -p.z()) - std::atan2(d, h);
 
   // Sagittal two-link problem from HFE, angles measured from the leg's -z axis:
   // X = l1 sin(q1) + l2 sin(q1+q2) points backwards (-x), Z = l1 cos(q1) + l2 cos(q1+q2) down.
   double X = -p.x();
-  double Z = r_yz - l0;
+  double Z = h - l0;
   double r = std::hypot(X, Z);
   const double r_max = l1 + l2, r_min = std::abs(l1 - l2);
   if (r > r_max || r < r_min) {

@@ -1,8 +1,11 @@
 #pragma once
 // RobotModel: the quadruped as loaded from a URDF (urdfdom). Masses, frames and limits
-// come from the file only; the kinematics functions below assume StarlETH's topology
-// (four legs of HAA (x axis) - HFE (y) - KFE (y) with the foot on the shank), which
-// load() checks.
+// come from the file only; the kinematics functions below assume the topology of
+// StarlETH, ANYmal, A1 and Solo (four legs of HAA (x axis) - HFE (y) - KFE (y) with the
+// foot on the shank, the HFE joint below the HAA or beside it), which load() checks.
+// Which URDF joints are which, and the robot's figures a URDF has no place for (the
+// controller clamp, the power limit, the disturbances that test it), come from a robot
+// description (model/robot_description.h); StarlETH's is the default.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -12,6 +15,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "model/robot_figures.h"
 
 namespace pronk::model {
 
@@ -64,8 +69,11 @@ struct LegInfo {
   std::array<LinkInertia, kJointsPerLeg> links;   // hip, thigh, shank (child of each joint)
   Vec3 foot_in_shank;                      // foot centre in the shank frame [m]
   double foot_radius_m = 0;
-  // Segment lengths: HAA->HFE, HFE->KFE, KFE->foot [m].
+  // Segment lengths: HAA->HFE (down the hip link), HFE->KFE, KFE->foot [m].
   std::array<double, 3> segment_lengths_m{};
+  // HFE's offset beside the HAA along the hip link's y axis [m]: 0 for StarlETH (HFE
+  // straight below HAA), +-0.085 for A1 (thigh outboard of the hip motor).
+  double lateral_offset_m = 0;
   // +1 where the knee bends with positive KFE angles (hind legs of StarlETH), -1 otherwise.
   int knee_sign = -1;
 };
@@ -79,16 +87,38 @@ struct LinkGeometry {
   std::vector<Shape> collisions;
 };
 
+// Which URDF joint is which of pronk's joints, in joint(i) order (LF, RF, LH, RH; HAA,
+// HFE, KFE each). The default is StarlETH's own naming, "LF_HAA" ... "RH_KFE".
+struct JointNaming {
+  std::array<std::string, kNumJoints> joints;
+  static JointNaming pronk_default();
+};
+
 class RobotModel {
  public:
-  static RobotModel load(const std::filesystem::path& urdf);
+  static RobotModel load(const std::filesystem::path& urdf, const JointNaming& naming = JointNaming::pronk_default());
   // The same from the URDF's text; `source` names it in messages. Throws ModelError.
-  static RobotModel parse(std::string_view urdf_xml, const std::string& source);
-  // The StarlETH model shipped in assets/ (PRONK_SOURCE_DIR or next to the binary).
+  static RobotModel parse(std::string_view urdf_xml, const std::string& source,
+                          const JointNaming& naming = JointNaming::pronk_default());
+  // The StarlETH model shipped in assets/ (PRONK_SOURCE_DIR or next to the binary), with
+  // its description (assets/starleth/robot.json).
   static RobotModel load_default();
   static std::filesystem::path default_urdf_path();
+  // A robot directory's description (robot.json) and the URDF it names: see
+  // model/robot_description.h.
+  static RobotModel load_robot(const std::filesystem::path& dir);
 
   const std::string& name() const { return name_; }
+  // The figures of the robot's description (StarlETH's unless it says otherwise), and the
+  // folder it came from (empty for a bare URDF).
+  const RobotFigures& figures() const { return figures_; }
+  const std::filesystem::path& source_dir() const { return source_dir_; }
+  // name(): the description's name for people ("StarlETH"), else the URDF's robot name.
+  void set_description(const std::string& name, const RobotFigures& figures, const std::filesystem::path& dir) {
+    if (!name.empty()) name_ = name;
+    figures_ = figures;
+    source_dir_ = dir;
+  }
   const LinkInertia& base() const { return base_; }
   const LegInfo& leg(int i) const { return legs_[i]; }
   const std::array<LegInfo, kNumLegs>& legs() const { return legs_; }
@@ -142,6 +172,8 @@ class RobotModel {
   LinkInertia base_;
   std::array<LegInfo, kNumLegs> legs_;
   std::vector<LinkGeometry> geometry_;
+  RobotFigures figures_;
+  std::filesystem::path source_dir_;
 };
 
 }  // namespace pronk::model

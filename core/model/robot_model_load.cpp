@@ -156,11 +156,30 @@ struct Loader {
       fail(what + " must be straight below its parent joint (offset along -z)");
     return -offset.z();
   }
+
+  // HFE may sit below the HAA (StarlETH) or beside it (A1's thigh outboard of the hip
+  // motor), but not ahead or behind it: the IK's HAA step solves for y and z only.
+  void hfe_offset(const Vec3& offset, const std::string& what, LegInfo& info) const {
+    if (std::abs(offset.x()) > 1e-9 || offset.z() > 1e-9)
+      fail(what + " must be below or beside the HAA joint (an offset in y and -z, none in x)");
+    if (std::abs(offset.y()) < 1e-9 && offset.z() > -1e-9)
+      fail(what + " must not coincide with the HAA joint");
+    info.segment_lengths_m[0] = 0.0 - offset.z();   // 0.0 - 0.0: +0, not -0
+    info.lateral_offset_m = offset.y();
+  }
 };
 
 }  // namespace
 
-RobotModel RobotModel::load(const std::filesystem::path& urdf) {
+JointNaming JointNaming::pronk_default() {
+  JointNaming n;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (int k = 0; k < kJointsPerLeg; ++k)
+      n.joints[leg * kJointsPerLeg + k] = std::string(kLegNames[leg]) + "_" + kJointKinds[k];
+  return n;
+}
+
+RobotModel RobotModel::load(const std::filesystem::path& urdf, const JointNaming& naming) {
   // StarlETH's URDF is 12 KB; the cap turns a wrong path (/dev/zero) into one line.
   std::string text;
   try {
@@ -168,10 +187,10 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf) {
   } catch (const io::IoError& e) {
     throw ModelError(e.what());
   }
-  return parse(text, urdf.string());
+  return parse(text, urdf.string(), naming);
 }
 
-RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
+RobotModel RobotModel::parse(std::string_view xml, const std::string& source, const JointNaming& naming) {
   Loader L{source};
   // urdfdom reports parse errors through console_bridge; pronk reports them itself.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
@@ -196,7 +215,7 @@ RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
     info.name = kLegNames[leg];
     const urdf::Link* link = root;
     for (int k = 0; k < kJointsPerLeg; ++k) {
-      const urdf::Joint& j = L.revolute_child(*link, info.name + "_" + kJointKinds[k], axes[k]);
+      const urdf::Joint& j = L.revolute_child(*link, naming.joints[leg * kJointsPerLeg + k], axes[k]);
       info.joints[k] = L.joint_info(j);
       link = parsed->getLink(j.child_link_name).get();
       if (!link) L.fail("joint " + j.name + " names a missing child link");
@@ -205,8 +224,8 @@ RobotModel RobotModel::parse(std::string_view xml, const std::string& source) {
                              L.shapes_of(link->name, link->collision_array)});
     }
     info.hip = info.joints[0].origin;
-    info.segment_lengths_m[0] = L.length_along_minus_z(info.joints[1].origin, info.name + "_HFE");
-    info.segment_lengths_m[1] = L.length_along_minus_z(info.joints[2].origin, info.name + "_KFE");
+    L.hfe_offset(info.joints[1].origin, info.joints[1].name, info);
+    info.segment_lengths_m[1] = L.length_along_minus_z(info.joints[2].origin, info.joints[2].name);
 
     // The foot: a fixed child of the shank carrying a sphere collision.
     const urdf::Link* shank = link;
@@ -250,6 +269,6 @@ std::filesystem::path RobotModel::default_urdf_path() {
   return std::filesystem::path(PRONK_SOURCE_DIR) / "assets/starleth/starleth.urdf";
 }
 
-RobotModel RobotModel::load_default() { return load(default_urdf_path()); }
+RobotModel RobotModel::load_default() { return load_robot(default_urdf_path().parent_path()); }
 
 }  // namespace pronk::model

@@ -22,6 +22,7 @@ LegGeometry LegGeometry::from_model(const model::RobotModel& m) {
     g.hip[leg] = m.leg(leg).hip;
     g.reach_centre[leg] = m.leg_frames(leg, model::LegJoints::Zero())[1].translation();
     g.max_reach_m[leg] = m.max_reach(leg);
+    g.lateral_offset_m[leg] = m.leg(leg).lateral_offset_m;
   }
   g.foot_radius_m = m.leg(0).foot_radius_m;
   return g;

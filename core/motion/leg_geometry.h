@@ -17,6 +17,9 @@ struct LegGeometry {
   std::array<Eigen::Vector3d, gait::kNumLegs> hip;           // HAA joint in the base frame [m]
   std::array<Eigen::Vector3d, gait::kNumLegs> reach_centre;  // HFE joint at zero HAA, base frame [m]
   std::array<double, gait::kNumLegs> max_reach_m{};          // HFE to foot centre, leg stretched
+  // HFE beside the HAA (A1: the thigh outboard of the hip motor) [m]: a foot straight
+  // below the thigh stands this far out from the hip; 0 for StarlETH.
+  std::array<double, gait::kNumLegs> lateral_offset_m{};
   double foot_radius_m = 0.0;
 
   // Fore-aft distance between the fore and the hind hips (0.505 m for StarlETH): the lever

@@ -183,7 +183,8 @@ void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c
   in.heading_rad = measured_heading;
   in.ground_z = m.liftoff.z();   // the terrain is not perceived: assume it continues level
   in.stance_duration_s = ls.stance_duration_s;
-  in.offset = {params_.foot_offset_x_m[leg], params_.foot_offset_y_m[leg]};
+  // The default foothold is below the thigh, beside the hip by the HFE's lateral offset.
+  in.offset = {params_.foot_offset_x_m[leg], params_.foot_offset_y_m[leg] + geometry_.lateral_offset_m[leg]};
   const Placement placement = place_foot(in, params_);
 
   // The swing runs over what is left of it from where it began here (normally phase ~0;

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "model/robot_model.h"
+#include "model/robot_description.h"
 
 namespace pronk::parallel {
 
@@ -22,12 +22,20 @@ std::uint64_t hash_file(const std::filesystem::path& path) {
   return hash_bytes(bytes);
 }
 
-Fingerprint fingerprint_of(const std::string& command, const std::filesystem::path& preset_path) {
+Fingerprint fingerprint_of(const std::string& command, const std::filesystem::path& preset_path,
+                           const std::filesystem::path& robot_dir) {
   Fingerprint f;
   // The executable's own bytes: two builds differ in them even from the same sources
   // when compilers or flags differ, which is what could change a roll-out.
   f.build = hash_file("/proc/self/exe");
-  f.model = hash_file(model::RobotModel::default_urdf_path());
+  // The robot's description and URDF: every rank must roll out the same robot.
+  const std::filesystem::path dir = robot_dir.empty() ? model::RobotModel::default_urdf_path().parent_path() : robot_dir;
+  std::filesystem::path urdf = dir / "unreadable robot.json";
+  try {
+    urdf = model::load_description(dir).urdf;
+  } catch (const model::ModelError&) {
+  }
+  f.model = hash_bytes(std::to_string(hash_file(urdf)), hash_file(dir / model::kRobotDescriptionFile));
   f.job = hash_bytes(command + '\0');
   f.job = hash_bytes(std::to_string(hash_file(preset_path)), f.job);
   f.job_name = command + " " + preset_path.string();

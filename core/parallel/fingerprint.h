@@ -24,7 +24,9 @@ std::uint64_t hash_bytes(std::string_view bytes, std::uint64_t seed = 1469598103
 // error when it reads the file itself).
 std::uint64_t hash_file(const std::filesystem::path& path);
 
-// This process's fingerprint for `command` on `preset_path`.
-Fingerprint fingerprint_of(const std::string& command, const std::filesystem::path& preset_path);
+// This process's fingerprint for `command` on `preset_path` with the robot of `robot_dir`
+// (empty: StarlETH).
+Fingerprint fingerprint_of(const std::string& command, const std::filesystem::path& preset_path,
+                           const std::filesystem::path& robot_dir = {});
 
 }  // namespace pronk::parallel

@@ -86,6 +86,7 @@ Preset from_json(const Json& root, const std::string& source) {
   std::vector<param::FieldError> errors;
   read_text_field(root, "name", p.name, errors);
   read_text_field(root, "description", p.description, errors);
+  read_text_field(root, "robot", p.robot, errors);
   for (const Section& s : sections()) {
     const auto it = root.find(s.key);
     if (it != root.end())
@@ -94,7 +95,7 @@ Preset from_json(const Json& root, const std::string& source) {
       errors.push_back({s.key, std::string(s.key) + " is missing, expected the \"" + s.key + "\" section"});
   }
   for (auto it = root.begin(); it != root.end(); ++it) {
-    bool known = it.key() == "schema" || it.key() == "name" || it.key() == "description";
+    bool known = it.key() == "schema" || it.key() == "name" || it.key() == "description" || it.key() == "robot";
     for (const Section& s : sections()) known |= it.key() == s.key;
     if (!known) errors.push_back({it.key(), it.key() + " is not a known field"});
   }
@@ -194,6 +195,7 @@ std::string to_json_text(const Preset& p) {
   root["schema"] = kSchemaVersion;
   if (!p.name.empty()) root["name"] = p.name;
   if (!p.description.empty()) root["description"] = p.description;
+  if (!p.robot.empty()) root["robot"] = p.robot;
   for (const Section& s : sections()) {
     Json section = s.write(p);
     if (!section.is_null()) root[s.key] = std::move(section);   // e.g. no provenance yet

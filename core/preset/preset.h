@@ -34,6 +34,9 @@ inline constexpr int kSchemaVersion = 1;
 struct Preset {
   std::string name;          // optional: a short identifier ("trot")
   std::string description;   // optional: one line for people
+  // optional: the robot the gait is for, a shipped robot's name ("a1") or a folder with
+  // a robot.json, relative to the preset's own folder (command/robot.h); empty: StarlETH.
+  std::string robot;
   gait::ApsParams gait;
   motion::MotionParams motion;
   control::ControllerParams control;        // "control": optional, missing keys keep defaults

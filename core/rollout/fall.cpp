@@ -1,12 +1,21 @@
 #include "rollout/fall.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "rollout/attitude.h"
 
 namespace pronk::rollout {
 
-FallCheck check_fall(const sim::RobotState& s) {
+namespace {
+std::string metres(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+}  // namespace
+
+FallCheck check_fall(const sim::RobotState& s, double fall_height_m) {
   const double kMaxTilt = 60.0 * M_PI / 180.0;
   if (!s.base_pose.matrix().allFinite() || !s.q.allFinite() || !s.dq.allFinite() ||
       !s.base_linear_velocity.allFinite())
@@ -14,7 +23,8 @@ FallCheck check_fall(const sim::RobotState& s) {
   if (s.base_linear_velocity.norm() > 50.0 || s.base_angular_velocity.norm() > 100.0 ||
       s.dq.cwiseAbs().maxCoeff() > 200.0)
     return {true, "the simulation diverged (exploding velocities)"};
-  if (s.base_pose.translation().z() < 0.2) return {true, "the base went below 0.2 m"};
+  if (s.base_pose.translation().z() < fall_height_m)
+    return {true, "the base went below " + metres(fall_height_m) + " m"};
   if (s.base_contact) return {true, "the trunk touched the ground"};
   for (int leg = 0; leg < 4; ++leg)
     if (s.knee_contact[leg]) return {true, std::string("the ") + model::kLegNames[leg] + " knee touched the ground"};

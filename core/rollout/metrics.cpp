@@ -12,8 +12,6 @@
 namespace pronk::rollout {
 namespace {
 
-constexpr double kSpeedPenaltyFrom = 8.0;   // 80 % of the 10 rad/s limit (Section III-A)
-constexpr double kPowerPenaltyFrom = 150.0; // [W]
 // A foot that leaves the ground for less than this is bouncing, not swinging: the contact
 // goes on and no new footfall is counted.
 constexpr double kMinFlightOfFoot = 0.02;   // [s]
@@ -146,9 +144,9 @@ void MetricsRecorder::record(const MetricsSample& x) {
     e.positive_work_j += std::max(0.0, power) * dt_;
     if (t >= warmup_s_) positive_work_j_ += std::max(0.0, power) * dt_;
     e.torque_rate += std::abs(tau - last_tau_[j]);
-    const double over_speed = std::max(0.0, std::abs(dq) - kSpeedPenaltyFrom);
+    const double over_speed = std::max(0.0, std::abs(dq) - model.figures().speed_penalty_from_radps);
     e.joint_speed_excess += over_speed * over_speed * dt_;
-    const double over_power = std::max(0.0, std::abs(power) - kPowerPenaltyFrom);
+    const double over_power = std::max(0.0, std::abs(power) - model.figures().power_penalty_from_w);
     e.power_excess += over_power * over_power * dt_;
     if (x.controller_clamped[j]) e.clamped_time_s += dt_;
     if (x.hardware_limited[j] || s.clamped[j]) e.hardware_limited_time_s += dt_;

@@ -13,11 +13,12 @@ std::vector<std::string> exceeded_limits(const model::RobotModel& model, const R
                   m.peak_joint_speed_radps);
     out.push_back(buf);
   }
-  if (m.peak_power_w > kActuatorPowerLimitW) {
-    std::snprintf(buf, sizeof buf, "the actuator power (%g W): peak %.0f W", kActuatorPowerLimitW, m.peak_power_w);
+  const double power_limit = model.figures().power_limit_w;
+  if (m.peak_power_w > power_limit) {
+    std::snprintf(buf, sizeof buf, "the actuator power (%g W): peak %.0f W", power_limit, m.peak_power_w);
     out.push_back(buf);
   }
-  // The actuator model clamps every command at 20 Nm, so the applied torque cannot pass
+  // The actuator model clamps every command at the controller clamp (20 Nm), so the applied torque cannot pass
   // it; the drive's torque lag may carry it a little further. More would be a bug.
   const double clamp = actuate::ActuatorLimits::of(model).controller_clamp_nm;
   if (m.peak_torque_nm > clamp + kTorqueLagAllowanceNm) {
@@ -35,13 +36,13 @@ std::vector<std::string> exceeded_limits(const model::RobotModel& model, const R
 
 namespace pronk::rollout {
 
-std::string clamp_report(const RolloutMetrics& m) {
+std::string clamp_report(const model::RobotModel& model, const RolloutMetrics& m) {
   char buf[200];
   const double joint_s = m.seconds * model::kNumJoints;
   std::snprintf(buf, sizeof buf,
-                "controller clamp (20 Nm) cut commands for %.3f joint-seconds (%.2f %% of joint time); "
+                "controller clamp (%g Nm) cut commands for %.3f joint-seconds (%.2f %% of joint time); "
                 "the drives' torque and speed limits for %.3f",
-                m.effort.clamped_time_s, joint_s > 0 ? 100 * m.effort.clamped_time_s / joint_s : 0.0,
+                model.figures().controller_clamp_nm, m.effort.clamped_time_s, joint_s > 0 ? 100 * m.effort.clamped_time_s / joint_s : 0.0,
                 m.effort.hardware_limited_time_s);
   return buf;
 }

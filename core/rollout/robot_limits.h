@@ -13,7 +13,6 @@
 
 namespace pronk::rollout {
 
-inline constexpr double kActuatorPowerLimitW = 180.0;   // starleth.md
 // How far the drive's first-order torque lag may carry the applied torque past the
 // controller clamp before it counts as exceeding it [Nm].
 inline constexpr double kTorqueLagAllowanceNm = 0.5;
@@ -26,6 +25,6 @@ std::vector<std::string> exceeded_limits(const model::RobotModel& model, const R
 
 // One line on how much the controller clamp and the drives' limits cut the commands
 // (they hold by construction, so this is information, not an exceeded limit).
-std::string clamp_report(const RolloutMetrics& m);
+std::string clamp_report(const model::RobotModel& model, const RolloutMetrics& m);
 
 }  // namespace pronk::rollout

@@ -61,7 +61,8 @@ model::JointVector Simulation::standing_pose(const model::RobotModel& model, con
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
     const auto& L = model.leg(leg);
     const double h = gait::is_fore(leg) ? motion.hip_height_fore_m : motion.hip_height_hind_m;
-    const model::Vec3 foot = L.hip + model::Vec3(motion.foot_offset_x_m[leg], motion.foot_offset_y_m[leg],
+    // Below the thigh: beside the hip by the HFE's lateral offset (0 for StarlETH).
+    const model::Vec3 foot = L.hip + model::Vec3(motion.foot_offset_x_m[leg], motion.foot_offset_y_m[leg] + L.lateral_offset_m,
                                                  -(h - L.foot_radius_m));
     q.segment<3>(3 * leg) = model.inverse_kinematics(leg, foot);
   }
@@ -143,7 +144,7 @@ void Simulation::step() {
   world_.set_joint_torques(actuators_.step(command_, s.q, s.dq));
   world_.step();
   if (!fall_.fell) {
-    fall_ = check_fall(world_.state());
+    fall_ = check_fall(world_.state(), model_.figures().fall_height_m);
     if (fall_.fell) fall_time_s_ = world_.time();
   }
 }

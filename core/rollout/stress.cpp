@@ -7,13 +7,20 @@
 namespace pronk::rollout {
 namespace {
 
-constexpr double kPushForceN = 60.0;
 constexpr double kPushDurationS = 0.2;
 constexpr double kPushAfterS = 3.0;
 
+// "5" for 5.0, "3.5" for 3.5: sizes in scenario names.
+std::string size_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::round(x * 1000.0) / 1000.0);
+  return buf;
+}
+
 }  // namespace
 
-std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o) {
+std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o, const model::RobotFigures& fig) {
+  const double kPushForceN = fig.push_force_n;
   std::vector<Scenario> out;
   out.push_back({.name = "nominal"});
   const double T = setup.gait.cycle_fore_s;
@@ -36,12 +43,14 @@ std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o) {
       s.pushes.push_back({first_stride + ph.phase * T, kPushDurationS, d.force});
       out.push_back(s);
     }
-  out.push_back({.name = "step_up_5cm", .terrain = TerrainKind::StepUp, .terrain_height_m = 0.05});
-  out.push_back({.name = "step_down_5cm", .terrain = TerrainKind::StepDown, .terrain_height_m = 0.05});
+  const std::string step = size_text(100.0 * fig.step_height_m) + "cm";
+  out.push_back({.name = "step_up_" + step, .terrain = TerrainKind::StepUp, .terrain_height_m = fig.step_height_m});
+  out.push_back({.name = "step_down_" + step, .terrain = TerrainKind::StepDown, .terrain_height_m = fig.step_height_m});
   out.push_back({.name = "slippery_plank", .terrain = TerrainKind::Plank, .terrain_height_m = 0.01,
                  .plank_friction = 0.2, .plank_depth_m = 0.4});
   out.push_back({.name = "low_friction_0.4", .ground_friction = 0.4});
-  out.push_back({.name = "payload_3kg", .payload_kg = 3.0, .payload_offset_m = {0.10, 0.06, 0.08}});
+  out.push_back({.name = "payload_" + size_text(fig.payload_kg) + "kg", .payload_kg = fig.payload_kg,
+                 .payload_offset_m = fig.payload_offset_m});
   for (int seed = 1; seed <= o.noise_seeds; ++seed)
     out.push_back({.name = "noise_seed_" + std::to_string(seed), .sensor_noise = true,
                    .noise_seed = static_cast<double>(seed)});
@@ -74,7 +83,7 @@ int StressReport::survived() const {
 
 StressReport run_stress(const model::RobotModel& model, const Setup& setup, const StressOptions& o,
                         const RunControl& control) {
-  const auto scenarios = stress_suite(setup, o);
+  const auto scenarios = stress_suite(setup, o, model.figures());
   const std::vector<Setup> setups{setup};
   const RolloutBatch batch{&model, &setups, &scenarios, o.seconds};
   const auto results = o.runner ? o.runner->run(batch, control) : run_batch_locally(batch, o.threads, control);

@@ -36,8 +36,11 @@ struct StressOptions {
   BatchRunner* runner = nullptr;
 };
 
-// The suite's scenarios, in order, after StressOptions::only.
-std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& options);
+// The suite's scenarios, in order, after StressOptions::only. The pushes, steps and payload
+// are the robot's (model::RobotFigures: StarlETH's 60 N, 5 cm, 3 kg by default); their
+// names say their size ("step_up_5cm", "payload_3kg").
+std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& options,
+                                   const model::RobotFigures& figures = {});
 
 struct StressEntry {
   std::string name;

@@ -55,3 +55,27 @@ TEST(CliEval, TraceWritesOneRowPerControlTick) {
   EXPECT_NE(r.err.find("no/t.csv"), std::string::npos) << r.err;
   std::filesystem::remove_all(dir);
 }
+
+// Issue 15's check: another robot's gait, found by the optimizer, runs 20 s on that robot.
+TEST(CliEval, TheA1TrotAndBoundRun20SecondsWithoutAFallWithinItsLimits) {
+  for (const char* gait : {"trot", "bound"}) {
+    const auto r = run_pronk(std::string("eval --json --robot ") + PRONK_SOURCE_DIR + "/assets/a1 --preset " +
+                             preset((std::string("a1/") + gait).c_str()));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j.at("fell").get<bool>()) << gait << ": " << j.at("fall_reason");
+    EXPECT_GT(j.at("steady_speed_mps").get<double>(), 0.1) << gait;
+    EXPECT_TRUE(j.at("limits_exceeded").empty()) << gait << ": " << j.at("limits_exceeded").dump();
+  }
+}
+
+TEST(CliEval, TheRobotComesFromThePresetAndAWrongRobotIsOneLine) {
+  // presets/a1/ says "robot": "a1": without --robot the A1 runs it (its name is in the text).
+  auto r = run_pronk("eval --seconds 1 --preset " + preset("a1/trot"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("within Unitree A1's limits"), std::string::npos) << r.out;
+  r = run_pronk("eval --seconds 1 --robot no_such_robot --preset " + preset("trot"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("pronk eval: --robot: robot 'no_such_robot': no such folder", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}

@@ -67,7 +67,21 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 }
 
 // The presets that pass the whole suite today; issue 10 tracks the rest (docs/results.md).
-INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset, ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk"));
+// a1/*: the Unitree A1's gaits (their "robot" field picks the robot, and its disturbances).
+INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
+                         ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk", "a1/trot", "a1/bound"));
+
+TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
+  // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.
+  auto r = run_pronk(std::string("stress --json --seconds 2 --robot ") + PRONK_SOURCE_DIR + "/assets/a1 --preset " +
+                     preset("a1/trot_start") + " --only step_up_4cm,payload_1.5kg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("scenarios").size(), 2u);
+  // StarlETH's suite has its 5 cm step and 3 kg payload, not the A1's.
+  r = run_pronk("stress --json --seconds 2 --robot starleth --preset " + preset("a1/trot_start") + " --only step_up_4cm");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("step_up_5cm"), std::string::npos) << r.err;
+}
 
 TEST(CliStress, OnlyRunsTheNamedScenariosAndTracesOne) {
   const auto dir = std::filesystem::temp_directory_path() / ("pronk_stress_trace_" + std::to_string(::getpid()));

@@ -127,3 +127,22 @@ def test_the_issues_check_from_a_shell(tmp_path):
     rc, out, err = run_cli("eval", "--preset", preset, "--seconds", 2, "--json")
     assert rc == 0, err
     assert without_wall_clock(json.loads(p.stdout)) == without_wall_clock(json.loads(out))
+
+
+def test_another_robot_rolls_out_as_pronk_eval_runs_it(pronk):
+    """robot= is --robot; without it the preset's own "robot" field (presets/a1/) picks the A1."""
+    start = PRESETS / "a1" / "trot_start.json"
+    rc, out, err = run_cli("eval", "--preset", start, "--robot", "a1", "--seconds", 1, "--json")
+    assert rc == 0, err
+    expected = json.loads(out)
+    by_keyword, _ = pronk.rollout(start, seconds=1, robot="a1")
+    by_field, _ = pronk.rollout(start, seconds=1)
+    assert without_wall_clock(by_keyword) == without_wall_clock(expected)
+    assert without_wall_clock(by_field) == without_wall_clock(expected)
+    # The same gait on StarlETH is a different roll-out (its body is 0.29 m high on the A1).
+    on_starleth, _ = pronk.rollout(start, seconds=1, robot="starleth")
+    assert on_starleth["body_height_m"] != expected["body_height_m"]
+    assert expected["body_height_m"][1] < 0.32
+    with pytest.raises(pronk.Error) as raised:
+        pronk.rollout(start, seconds=1, robot="no_such_robot")
+    assert str(raised.value) == cli_error("eval", "--preset", start, "--robot", "no_such_robot", "--seconds", 1)
