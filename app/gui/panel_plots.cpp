@@ -1,5 +1,5 @@
 // The plots tab: for a chosen joint, torque (desired and applied), speed and mechanical
-// power over the last seconds with the limits the paper's Fig. 5 shows (8 rad/s, 150 W);
+// power over the last seconds with the limits the paper's Fig. 5 shows (8 rad/s, 150 W for StarlETH; the robot's figures);
 // the body's height and pitch; the feet's measured contacts.
 #include <imgui.h>
 
@@ -17,8 +17,6 @@
 namespace pronk::gui {
 
 namespace {
-constexpr float kSpeedLimit_radps = 8.0f;  // Section III-A: speeds above 80 % of it cost
-constexpr float kPowerLimit_w = 150.0f;
 }  // namespace
 
 bool GuiApp::export_plots(const std::filesystem::path& path) {
@@ -80,12 +78,18 @@ void GuiApp::draw_plots_panel() {
   const PlotLine torque_lines[] = {{effort, IM_COL32(220, 80, 60, 170), ""}, {-effort, IM_COL32(220, 80, 60, 170), ""}};
   line_plot("torque [Nm]", ImVec2(0, h), torque, torque_lines, o);
   const PlotSeries speed[] = {{t, sp, IM_COL32(140, 220, 160, 255), "speed"}};
-  const PlotLine speed_lines[] = {{kSpeedLimit_radps, IM_COL32(220, 80, 60, 200), "8 rad/s"},
-                                  {-kSpeedLimit_radps, IM_COL32(220, 80, 60, 200), ""}};
+  // Where the cost's penalties start: the robot's figures (StarlETH: 8 rad/s, 150 W).
+  const auto& figures = model_.figures();
+  const float speed_limit = float(figures.speed_penalty_from_radps), power_limit = float(figures.power_penalty_from_w);
+  char speed_label[32], power_label[32];
+  std::snprintf(speed_label, sizeof speed_label, "%g rad/s", figures.speed_penalty_from_radps);
+  std::snprintf(power_label, sizeof power_label, "%g W", figures.power_penalty_from_w);
+  const PlotLine speed_lines[] = {{speed_limit, IM_COL32(220, 80, 60, 200), speed_label},
+                                  {-speed_limit, IM_COL32(220, 80, 60, 200), ""}};
   line_plot("joint speed [rad/s]", ImVec2(0, h), speed, speed_lines, o);
   const PlotSeries power[] = {{t, pw, IM_COL32(230, 150, 230, 255), "tau * dq"}};
-  const PlotLine power_lines[] = {{kPowerLimit_w, IM_COL32(220, 80, 60, 200), "150 W"},
-                                  {-kPowerLimit_w, IM_COL32(220, 80, 60, 200), ""}};
+  const PlotLine power_lines[] = {{power_limit, IM_COL32(220, 80, 60, 200), power_label},
+                                  {-power_limit, IM_COL32(220, 80, 60, 200), ""}};
   line_plot("mechanical power [W]", ImVec2(0, h), power, power_lines, o);
   const PlotSeries height[] = {{t, hz, IM_COL32(200, 200, 200, 255), ""}};
   line_plot("body height [m]", ImVec2(0, h), height, {}, o);

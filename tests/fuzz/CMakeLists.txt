@@ -15,6 +15,7 @@ pronk_add_fuzz(fuzz_preset LIBS pronk_preset)
 pronk_add_fuzz(fuzz_checkpoint LIBS pronk_preset pronk_optimize nlohmann_json::nlohmann_json)
 pronk_add_fuzz(fuzz_history LIBS pronk_optimize)
 pronk_add_fuzz(fuzz_urdf LIBS pronk_model)
+pronk_add_fuzz(fuzz_robot LIBS pronk_model)
 pronk_add_fuzz(fuzz_gait LIBS pronk_gait)
 # A short real optimization (one generation) whose checkpoint and history seed the corpus.
 add_executable(fuzz_make_seeds make_seeds.cpp)

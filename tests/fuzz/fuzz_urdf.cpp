@@ -32,7 +32,11 @@ void check_model(const model::RobotModel& m) {
       check_finite(l.com, "link CoM not finite");
       check_finite(l.inertia, "link inertia not finite");
     }
-    for (double s : leg.segment_lengths_m) fuzz::check(std::isfinite(s) && s > 0, "segment length not finite and > 0");
+    // HAA to HFE may be 0 down the leg when the HFE sits beside the HAA (the A1).
+    const auto& len = leg.segment_lengths_m;
+    fuzz::check(std::isfinite(len[0]) && len[0] >= 0 && std::isfinite(leg.lateral_offset_m), "hip offsets");
+    fuzz::check(len[0] > 0 || leg.lateral_offset_m != 0, "HFE on the HAA joint");
+    for (int k = 1; k < 3; ++k) fuzz::check(std::isfinite(len[k]) && len[k] > 0, "segment length not finite and > 0");
     fuzz::check(std::isfinite(leg.foot_radius_m) && leg.foot_radius_m > 0, "foot radius");
   }
   for (const auto& g : m.geometry())

@@ -9,7 +9,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:?usage: smoke.sh BUILD_DIR [SECONDS_PER_TARGET]}"
 seconds="${2:-25}"
 status=0
-for target in preset checkpoint history urdf gait; do
+for target in preset checkpoint history urdf robot gait; do
   "$here/run.sh" "$build" "$target" 0 "$seconds" "$build/fuzz-smoke" || status=1
 done
 exit $status
