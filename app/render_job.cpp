@@ -192,7 +192,10 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
     // "static_walk · static walk (lateral sequence)"; just "trot" where the two agree.
     std::string plain_name = preset->name;
     std::replace(plain_name.begin(), plain_name.end(), '_', ' ');
-    const std::string title = plain_name == gait_label ? preset->name : preset->name + "  \u00b7  " + gait_label;
+    std::string title = plain_name == gait_label ? preset->name : preset->name + "  \u00b7  " + gait_label;
+    // Another robot than StarlETH says which.
+    if (!robot.source_dir().empty() && robot.source_dir() != model::RobotModel::default_urdf_path().parent_path())
+      title = robot.name() + "  \u00b7  " + title;
     if (!opt.quiet)
       std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s\n", preset->name.c_str(),
                    gait_label.c_str(), source->description().c_str(), frames, width, height, opt.fps,
