@@ -63,6 +63,26 @@ if(PRONK_WITH_MPI AND NOT MPI_C_FOUND)
   message(FATAL_ERROR "PRONK_WITH_MPI is on but no MPI was found: install libopenmpi-dev or pass -DPRONK_WITH_MPI=OFF")
 endif()
 message(STATUS "pronk: MPI roll-out farm ${PRONK_WITH_MPI}")
+# MuJoCo, the second physics engine (simulation.engine "mujoco", --engine): on when
+# Debian's libmujoco-dev is found.
+# Debian's mujocoConfig.cmake names /usr/include/libqhull_r, which only libqhull-dev
+# installs and pronk does not need: find the header and the library directly.
+set(mujoco_FOUND OFF)
+if(NOT DEFINED PRONK_WITH_MUJOCO OR PRONK_WITH_MUJOCO)
+  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(MUJOCO_LIBRARY mujoco)
+  if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+    set(mujoco_FOUND ON)
+    add_library(pronk_mujoco_lib UNKNOWN IMPORTED)
+    set_target_properties(pronk_mujoco_lib PROPERTIES IMPORTED_LOCATION ${MUJOCO_LIBRARY}
+                                                      INTERFACE_INCLUDE_DIRECTORIES ${MUJOCO_INCLUDE_DIR})
+  endif()
+endif()
+option(PRONK_WITH_MUJOCO "Build the MuJoCo physics engine (libmujoco-dev)" ${mujoco_FOUND})
+if(PRONK_WITH_MUJOCO AND NOT mujoco_FOUND)
+  message(FATAL_ERROR "PRONK_WITH_MUJOCO is on but MuJoCo was not found: install libmujoco-dev or pass -DPRONK_WITH_MUJOCO=OFF")
+endif()
+message(STATUS "pronk: MuJoCo engine ${PRONK_WITH_MUJOCO}")
 # Python bindings (python/, module `pronk` in ${build}/python): on when pybind11 and
 # Debian's Python 3 development files are found. Python3_EXECUTABLE defaults to Debian's
 # /usr/bin/python3, not whatever python3 is first in PATH (a pyenv one has no numpy).

@@ -1,6 +1,6 @@
-// The Bullet side of World: a floating-base btMultiBody built from RobotModel, a ground
-// plane, terrain boxes, joint limits, torque clamping and the per-step state readout.
-#include "sim/world.h"
+// World's Bullet engine: a floating-base btMultiBody built from RobotModel, a ground
+// plane, terrain boxes, joint limits and the contact readout.
+#include "sim/engine.h"
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -55,9 +55,10 @@ std::unique_ptr<btCollisionShape> make_shape(const model::Shape& s) {
   return nullptr;
 }
 
-}  // namespace
+struct BulletEngine final : Engine {
+  const model::RobotModel& model;
+  WorldSettings settings;
 
-struct World::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
@@ -72,10 +73,6 @@ struct World::Impl {
   // Link CoM in its URDF link frame; Bullet's link frames sit at the CoM.
   std::array<Vec3, kNumJoints> link_com{};
   Vec3 base_com = Vec3::Zero();
-  JointVector tau = JointVector::Zero();
-  JointVector tau_commanded = JointVector::Zero();
-  std::array<bool, kNumJoints> clamped{};
-  Vec3 push = Vec3::Zero();
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;
 
@@ -142,11 +139,18 @@ struct World::Impl {
     body->forwardKinematics(scratch_q, scratch_v);
     body->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
   }
+  BulletEngine(const model::RobotModel& m, const WorldSettings& st);
+  ~BulletEngine() override;
+  void reset(const Eigen::Isometry3d& base_pose, const JointVector& q, const JointVector& dq, const Vec3& v,
+             const Vec3& w) override;
+  void step(const JointVector& tau, const Vec3& push) override;
+  void read(RobotState& s) const override;
+  void add_terrain_box(const TerrainBox& box) override;
+  Eigen::Isometry3d link_frame(int link) const override;
 };
 
-World::World(const model::RobotModel& model, const WorldSettings& settings)
-    : model_(model), settings_(settings), impl_(std::make_unique<Impl>()) {
-  Impl& I = *impl_;
+BulletEngine::BulletEngine(const model::RobotModel& m, const WorldSettings& st) : model(m), settings(st) {
+  BulletEngine& I = *this;
   I.world = std::make_unique<btMultiBodyDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver,
                                                        &I.collision_config);
   I.world->setGravity(bt(settings.gravity));
@@ -199,14 +203,10 @@ World::World(const model::RobotModel& model, const WorldSettings& settings)
   }
   I.add_static(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), settings.ground_height_m), btTransform::getIdentity(),
                settings.ground_friction, settings.ground_restitution);
-
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation().z() = 0.6;
-  reset(pose, JointVector::Zero());
 }
 
-World::~World() {
-  Impl& I = *impl_;
+BulletEngine::~BulletEngine() {
+  BulletEngine& I = *this;
   for (int j = 0; j < kNumJoints; ++j)
     if (I.limit_active[j]) I.world->removeMultiBodyConstraint(I.limits[j].get());
   for (auto& c : I.colliders) I.world->removeCollisionObject(c.get());
@@ -214,9 +214,9 @@ World::~World() {
   I.world->removeMultiBody(I.body.get());
 }
 
-void World::reset(const Eigen::Isometry3d& base_pose, const JointVector& q, const JointVector& dq,
-                  const Vec3& v, const Vec3& w) {
-  Impl& I = *impl_;
+void BulletEngine::reset(const Eigen::Isometry3d& base_pose, const JointVector& q, const JointVector& dq,
+                         const Vec3& v, const Vec3& w) {
+  BulletEngine& I = *this;
   Eigen::Isometry3d com_pose = base_pose;
   com_pose.translation() = base_pose * I.base_com;
   I.body->setBaseWorldTransform(bt(com_pose));
@@ -228,47 +228,24 @@ void World::reset(const Eigen::Isometry3d& base_pose, const JointVector& q, cons
     I.body->setJointVel(j, dq[j]);
   }
   I.body->clearForcesAndTorques();
-  I.tau.setZero();
-  I.tau_commanded.setZero();
-  I.clamped.fill(false);
-  I.push.setZero();
   // Contacts remembered from the previous placement would act on the new one.
   for (auto& c : I.colliders) I.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
       c->getBroadphaseHandle(), &I.dispatcher);
   I.update_kinematics();
-  state_.time_s = 0.0;
-  read_state();
 }
 
-void World::set_joint_torques(const JointVector& tau) {
-  Impl& I = *impl_;
-  I.tau_commanded = tau;
-  for (int j = 0; j < kNumJoints; ++j) {
-    const double limit = model_.joint(j).effort_nm;
-    double t = tau[j];
-    if (!std::isfinite(t)) t = 0.0;  // a NaN torque must not poison the simulation
-    I.tau[j] = std::clamp(t, -limit, limit);
-    I.clamped[j] = I.tau[j] != tau[j];
-  }
-}
-
-void World::set_base_push(const Vec3& force_world) { impl_->push = force_world; }
-
-void World::step() {
-  Impl& I = *impl_;
-  I.update_limits(model_, settings_.time_step_s);
+void BulletEngine::step(const JointVector& tau, const Vec3& push) {
+  BulletEngine& I = *this;
+  I.update_limits(model, settings.time_step_s);
   I.body->clearForcesAndTorques();
-  for (int j = 0; j < kNumJoints; ++j) I.body->addJointTorque(j, I.tau[j]);
-  I.body->addBaseForce(bt(I.push));
+  for (int j = 0; j < kNumJoints; ++j) I.body->addJointTorque(j, tau[j]);
+  I.body->addBaseForce(bt(push));
   // maxSubSteps = 0: exactly one step of time_step_s, no interpolation.
-  I.world->stepSimulation(settings_.time_step_s, 0, settings_.time_step_s);
-  state_.time_s += settings_.time_step_s;
-  read_state();
+  I.world->stepSimulation(settings.time_step_s, 0, settings.time_step_s);
 }
 
-void World::read_state() {
-  Impl& I = *impl_;
-  RobotState& s = state_;
+void BulletEngine::read(RobotState& s) const {
+  const BulletEngine& I = *this;
   const btTransform com_pose = I.body->getBaseWorldTransform();
   Eigen::Isometry3d base = eig(com_pose);
   base.translation() -= base.linear() * I.base_com;
@@ -280,18 +257,7 @@ void World::read_state() {
     s.q[j] = I.body->getJointPos(j);
     s.dq[j] = I.body->getJointVel(j);
   }
-  s.tau = I.tau;
-  s.tau_commanded = I.tau_commanded;
-  s.clamped = I.clamped;
-
-  const Eigen::Matrix3d R = base.linear();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const model::LegJoints q = s.q.segment<3>(3 * leg);
-    const Vec3 p = model_.foot_position(leg, q);
-    FootState& f = s.feet[leg];
-    f.position = base * p;
-    f.velocity = s.base_linear_velocity + s.base_angular_velocity.cross(R * p) +
-                 R * (model_.foot_jacobian(leg, q) * s.dq.segment<3>(3 * leg));
+  for (auto& f : s.feet) {
     f.contact = false;
     f.force.setZero();
   }
@@ -299,9 +265,10 @@ void World::read_state() {
   s.knee_contact.fill(false);
 
   // Contact forces: the solver's impulses on each manifold point, divided by the step.
-  const int n = I.dispatcher.getNumManifolds();
+  auto& dispatcher = const_cast<btCollisionDispatcher&>(I.dispatcher);
+  const int n = dispatcher.getNumManifolds();
   for (int m = 0; m < n; ++m) {
-    const btPersistentManifold* manifold = I.dispatcher.getManifoldByIndexInternal(m);
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
     const auto* c0 = btMultiBodyLinkCollider::upcast(manifold->getBody0());
     const auto* c1 = btMultiBodyLinkCollider::upcast(manifold->getBody1());
     if ((c0 != nullptr) == (c1 != nullptr)) continue;  // robot-robot or static-static
@@ -316,7 +283,7 @@ void World::read_state() {
       force += sign * (eig(pt.m_normalWorldOnB) * pt.m_appliedImpulse +
                        eig(pt.m_lateralFrictionDir1) * pt.m_appliedImpulseLateral1 +
                        eig(pt.m_lateralFrictionDir2) * pt.m_appliedImpulseLateral2) /
-               settings_.time_step_s;
+               settings.time_step_s;
     }
     if (!touching) continue;
     const int link = robot->m_link;
@@ -331,17 +298,21 @@ void World::read_state() {
   }
 }
 
-void World::add_terrain_box(const TerrainBox& box) {
+void BulletEngine::add_terrain_box(const TerrainBox& box) {
   btTransform where(btQuaternion(btVector3(0, 0, 1), box.yaw_rad), bt(box.center));
-  impl_->add_static(std::make_unique<btBoxShape>(bt(box.half_extents)), where, box.friction, 0.0);
-  terrain_.push_back(box);
+  add_static(std::make_unique<btBoxShape>(bt(box.half_extents)), where, box.friction, 0.0);
 }
 
-Eigen::Isometry3d World::link_frame(int leg, int segment) const {
-  const int link = 3 * leg + segment;
-  Eigen::Isometry3d com_frame = eig(impl_->body->getLink(link).m_cachedWorldTransform);
-  com_frame.translation() -= com_frame.linear() * impl_->link_com[link];
+Eigen::Isometry3d BulletEngine::link_frame(int link) const {
+  Eigen::Isometry3d com_frame = eig(body->getLink(link).m_cachedWorldTransform);
+  com_frame.translation() -= com_frame.linear() * link_com[link];
   return com_frame;
+}
+
+}  // namespace
+
+std::unique_ptr<Engine> make_bullet_engine(const model::RobotModel& model, const WorldSettings& settings) {
+  return std::make_unique<BulletEngine>(model, settings);
 }
 
 }  // namespace pronk::sim

@@ -1,12 +1,16 @@
 #pragma once
-// World: the Bullet (btMultiBody, double precision) simulation of one robot on flat
-// ground with optional terrain. One World per roll-out; nothing is shared between
-// Worlds, so roll-outs can run on parallel threads and each is deterministic.
+// World: the simulation of one robot on flat ground with optional terrain, in one of two
+// physics engines: Bullet (btMultiBody, double precision; the default) or MuJoCo, which
+// cross-checks that a gait does not lean on one engine's contact model. One World per
+// roll-out; nothing is shared between Worlds, so roll-outs can run on parallel threads and
+// each is deterministic. No engine type reaches this header (sim/engine.h).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "model/robot_model.h"
@@ -18,7 +22,15 @@ using model::kNumJoints;
 using model::kNumLegs;
 using model::Vec3;
 
+enum class EngineKind { Bullet, MuJoCo };
+// "bullet", "mujoco"; and back (nullopt for another name).
+const char* engine_name(EngineKind e);
+std::optional<EngineKind> parse_engine(std::string_view name);
+// Whether this build has MuJoCo (PRONK_WITH_MUJOCO).
+bool mujoco_available();
+
 struct WorldSettings {
+  EngineKind engine = EngineKind::Bullet;
   double time_step_s = 0.001;         // fixed physics step
   double ground_friction = 0.8;
   double ground_restitution = 0.0;
@@ -62,6 +74,8 @@ struct RobotState {
   std::array<bool, kNumLegs> knee_contact{};  // a knee touches the ground or terrain
 };
 
+class Engine;   // sim/engine.h
+
 class World {
  public:
   World(const model::RobotModel& model, const WorldSettings& settings = {});
@@ -94,14 +108,17 @@ class World {
   const std::vector<TerrainBox>& terrain() const { return terrain_; }
 
   // Link frame (URDF link frame, world) of leg segment `segment` (0 hip, 1 thigh,
-  // 2 shank) as Bullet has it, for checks against RobotModel's kinematics.
+  // 2 shank) as the engine has it, for checks against RobotModel's kinematics.
   Eigen::Isometry3d link_frame(int leg, int segment) const;
 
  private:
-  struct Impl;
   const model::RobotModel& model_;
   WorldSettings settings_;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Engine> engine_;
+  JointVector tau_ = JointVector::Zero();            // clamped, applied every step
+  JointVector tau_commanded_ = JointVector::Zero();
+  std::array<bool, kNumJoints> clamped_{};
+  Vec3 push_ = Vec3::Zero();
   RobotState state_;
   std::vector<TerrainBox> terrain_;
   void read_state();

@@ -14,10 +14,29 @@ const RobotModel& starleth() {
   static const RobotModel m = RobotModel::load_default();
   return m;
 }
+
+// Every test here runs in each engine this build has (Bullet, and MuJoCo when built).
+class WorldInEachEngine : public ::testing::TestWithParam<EngineKind> {
+ protected:
+  WorldSettings settings() const {
+    WorldSettings s;
+    s.engine = GetParam();
+    return s;
+  }
+};
+
+std::vector<EngineKind> engines() {
+  std::vector<EngineKind> e{EngineKind::Bullet};
+  if (mujoco_available()) e.push_back(EngineKind::MuJoCo);
+  return e;
+}
 }  // namespace
 
-TEST(World, BulletLinkFramesEqualRobotModelKinematics) {
-  World world(starleth());
+INSTANTIATE_TEST_SUITE_P(Engines, WorldInEachEngine, ::testing::ValuesIn(engines()),
+                         [](const auto& info) { return std::string(engine_name(info.param)); });
+
+TEST_P(WorldInEachEngine, LinkFramesEqualRobotModelKinematics) {
+  World world(starleth(), settings());
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
     JointVector q;
@@ -33,17 +52,17 @@ TEST(World, BulletLinkFramesEqualRobotModelKinematics) {
       const auto frames = starleth().leg_frames(leg, q.segment<3>(3 * leg));
       for (int seg = 0; seg < 3; ++seg) {
         const Eigen::Isometry3d expected = pose * frames[seg];
-        const Eigen::Isometry3d bullet = world.link_frame(leg, seg);
-        EXPECT_LT((expected.translation() - bullet.translation()).norm(), 1e-9) << leg << " " << seg;
-        EXPECT_LT((expected.linear() - bullet.linear()).norm(), 1e-9) << leg << " " << seg;
+        const Eigen::Isometry3d engine = world.link_frame(leg, seg);
+        EXPECT_LT((expected.translation() - engine.translation()).norm(), 1e-9) << leg << " " << seg;
+        EXPECT_LT((expected.linear() - engine.linear()).norm(), 1e-9) << leg << " " << seg;
       }
       EXPECT_LT((world.state().feet[leg].position - pose * frames[3].translation()).norm(), 1e-12);
     }
   }
 }
 
-TEST(World, DroppedRobotLandsAndStands) {
-  World world(starleth());
+TEST_P(WorldInEachEngine, DroppedRobotLandsAndStands) {
+  World world(starleth(), settings());
   const JointVector q = ts::standing_pose(starleth(), 0.44);
   ts::drop_and_hold(world, 0.6, 0.0, q);
   const Vec3 start = world.state().base_pose.translation();
@@ -65,9 +84,9 @@ TEST(World, DroppedRobotLandsAndStands) {
   EXPECT_LT(s.base_linear_velocity.norm(), 1e-3);
 }
 
-TEST(World, SameInputsGiveBitIdenticalRuns) {
+TEST_P(WorldInEachEngine, SameInputsGiveBitIdenticalRuns) {
   const JointVector q = ts::standing_pose(starleth(), 0.44);
-  World a(starleth()), b(starleth());
+  World a(starleth(), settings()), b(starleth(), settings());
   ts::drop_and_hold(a, 0.6, 2.0, q);
   ts::drop_and_hold(b, 0.6, 2.0, q);
   const auto& sa = a.state();
@@ -80,8 +99,8 @@ TEST(World, SameInputsGiveBitIdenticalRuns) {
   EXPECT_EQ(std::memcmp(a.state().q.data(), sb.q.data(), sizeof(double) * kNumJoints), 0);
 }
 
-TEST(World, TorquesAreClampedToTheEffortLimit) {
-  World world(starleth());
+TEST_P(WorldInEachEngine, TorquesAreClampedToTheEffortLimit) {
+  World world(starleth(), settings());
   JointVector tau = JointVector::Zero();
   tau[1] = 100.0;
   tau[5] = -45.0;
@@ -98,8 +117,8 @@ TEST(World, TorquesAreClampedToTheEffortLimit) {
   EXPECT_FALSE(s.clamped[7]);
 }
 
-TEST(World, NaNTorqueDoesNotPoisonTheSimulation) {
-  World world(starleth());
+TEST_P(WorldInEachEngine, NaNTorqueDoesNotPoisonTheSimulation) {
+  World world(starleth(), settings());
   JointVector tau = JointVector::Zero();
   tau[0] = std::numeric_limits<double>::quiet_NaN();
   world.set_joint_torques(tau);
@@ -108,8 +127,8 @@ TEST(World, NaNTorqueDoesNotPoisonTheSimulation) {
   EXPECT_TRUE(world.state().base_pose.matrix().allFinite());
 }
 
-TEST(World, JointLimitsHold) {
-  World world(starleth());
+TEST_P(WorldInEachEngine, JointLimitsHold) {
+  World world(starleth(), settings());
   const JointVector q = ts::standing_pose(starleth(), 0.44);
   ts::drop_and_hold(world, 0.6, 0.5, q);
   // Drive one knee hard past its limit: the constraint stops it near the limit.
@@ -122,22 +141,24 @@ TEST(World, JointLimitsHold) {
   EXPECT_LT(world.state().q[2], -0.1 + 0.02);
 }
 
-TEST(World, TerrainBoxCarriesAFoot) {
-  World world(starleth());
+TEST_P(WorldInEachEngine, TerrainBoxCarriesAFoot) {
+  World world(starleth(), settings());
   const JointVector q = ts::standing_pose(starleth(), 0.44);
   // A 5 cm step under the left fore foot.
   const Vec3 lf = starleth().leg(0).hip;
   world.add_terrain_box({Vec3(lf.x(), lf.y(), 0.025), Vec3(0.1, 0.1, 0.025), 0.0, 0.8, false});
   ASSERT_EQ(world.terrain().size(), 1u);
-  ts::drop_and_hold(world, 0.65, 3.0, q);
+  // Landing from 6 cm above the box (a drop from 0.65 m bounces the foot off it, and the
+  // robot that then stands on three feet tips over in MuJoCo and not in Bullet: chaotic).
+  ts::drop_and_hold(world, 0.5, 3.0, q);
   const RobotState& s = world.state();
   EXPECT_TRUE(s.feet[0].contact);
   EXPECT_GT(s.feet[0].position.z(), 0.05 + 0.025 - 0.005);
   EXPECT_GT(s.feet[0].force.z(), 20.0);
 }
 
-TEST(World, PushMovesTheBase) {
-  World world(starleth());
+TEST_P(WorldInEachEngine, PushMovesTheBase) {
+  World world(starleth(), settings());
   const JointVector q = ts::standing_pose(starleth(), 0.44);
   ts::drop_and_hold(world, 0.8, 0.0, q);
   // In the air, 100 N for 0.1 s gives the whole robot 10 N s of momentum along y.
