@@ -11,6 +11,7 @@
 #include <string>
 
 #include "command/eval.h"
+#include "command/engine.h"
 #include "command/robot.h"
 #include "commands.h"
 #include "gait/classify.h"
@@ -29,6 +30,7 @@ struct EvalOptions {
   bool noise = false;
   std::string trace;
   std::string robot;
+  std::string engine;
 };
 
 void print_text(const std::string& source, const model::RobotModel& robot, const preset::Preset& p, const rollout::RolloutMetrics& m,
@@ -79,6 +81,42 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
   std::printf("\nspeed      %.1fx real time\n", m.real_time_factor);
 }
 
+// `--engine both`: the same roll-out in Bullet and in MuJoCo, side by side.
+void print_both(const std::string& source, const rollout::RolloutMetrics& b, const rollout::RolloutMetrics& m) {
+  std::printf("preset     %s: the same roll-out in both engines\n\n", source.c_str());
+  std::printf("%-28s %12s %12s %12s\n", "", "bullet", "mujoco", "mujoco - bullet");
+  auto row = [](const char* name, double x, double y, const char* fmt) {
+    char a[32], c[32], d[32];
+    std::snprintf(a, sizeof a, fmt, x);
+    std::snprintf(c, sizeof c, fmt, y);
+    std::snprintf(d, sizeof d, fmt, y - x);
+    std::printf("%-28s %12s %12s %12s\n", name, a, c, d);
+  };
+  auto fell = [](const rollout::RolloutMetrics& r) {
+    char buf[64];
+    if (r.fell) std::snprintf(buf, sizeof buf, "fell %.2f s", r.fall_time_s);
+    else std::snprintf(buf, sizeof buf, "ran %.1f s", r.seconds);
+    return std::string(buf);
+  };
+  std::printf("%-28s %12s %12s\n", "result", fell(b).c_str(), fell(m).c_str());
+  row("mean speed [m/s]", b.mean_speed_mps, m.mean_speed_mps, "%.3f");
+  row("steady speed [m/s]", b.steady_speed_mps, m.steady_speed_mps, "%.3f");
+  row("flight [%]", 100 * b.flight_fraction, 100 * m.flight_fraction, "%.1f");
+  for (int leg = 0; leg < 4; ++leg) {
+    const std::string name = std::string("duty factor ") + model::kLegNames[leg];
+    row(name.c_str(), b.legs[leg].duty_factor, m.legs[leg].duty_factor, "%.3f");
+  }
+  for (int leg = 1; leg < 4; ++leg) {
+    const std::string name = std::string("touch-down lag ") + model::kLegNames[leg];
+    row(name.c_str(), b.legs[leg].touchdown_lag, m.legs[leg].touchdown_lag, "%.3f");
+  }
+  row("cost of transport", b.cost_of_transport, m.cost_of_transport, "%.3f");
+  row("body height min [m]", b.body_height_m[0], m.body_height_m[0], "%.3f");
+  row("body height max [m]", b.body_height_m[1], m.body_height_m[1], "%.3f");
+  row("peak power [W]", b.peak_power_w, m.peak_power_w, "%.0f");
+  row("real time factor", b.real_time_factor, m.real_time_factor, "%.0f");
+}
+
 int run_eval(const EvalOptions& opt) {
   preset::Preset p;
   try {
@@ -89,9 +127,12 @@ int run_eval(const EvalOptions& opt) {
   }
   command::EvalRequest request{opt.seconds, opt.noise, {}};
   std::optional<model::RobotModel> loaded;
+  const bool both = opt.engine == "both";
   try {
     command::check_eval_request(request);
     loaded = command::load_robot(command::robot_dir_for(opt.robot, p, opt.preset));
+    command::apply_engine(both ? "mujoco" : opt.engine, p);   // both: MuJoCo must be built in
+    if (both && !opt.trace.empty()) throw command::CommandError("--trace takes one engine, not --engine both");
   } catch (const command::CommandError& e) {
     std::fprintf(stderr, "pronk eval: %s\n", e.what());
     return 1;
@@ -106,6 +147,22 @@ int run_eval(const EvalOptions& opt) {
       return 1;
     }
     request.on_step = [&trace](const rollout::Simulation& s) { trace.record(s); };
+  }
+  if (both) {
+    preset::Preset in_bullet = p;
+    in_bullet.simulation.engine = sim::EngineKind::Bullet;
+    const command::Evaluation b = command::evaluate(robot, in_bullet, request);
+    const command::Evaluation m = command::evaluate(robot, p, request);
+    if (opt.json) {
+      nlohmann::ordered_json j;
+      j["preset"] = opt.preset;
+      j["bullet"] = command::eval_json(b);
+      j["mujoco"] = command::eval_json(m);
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_both(opt.preset, b.metrics, m.metrics);
+    }
+    return 0;
   }
   const command::Evaluation ev = command::evaluate(robot, p, request);
   if (!opt.trace.empty()) {
@@ -133,6 +190,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "Machine-readable output (keys in design.md)");
   cmd->add_flag("--noise", opt->noise, "Add robot-like sensor noise (0.01 rad, 0.05 rad/s, 1 cm)");
   add_robot_option(cmd, opt->robot);
+  add_engine_option(cmd, opt->engine);
   cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_eval(*opt)); });
 }

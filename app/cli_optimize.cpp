@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "command/optimize.h"
+#include "command/engine.h"
 #include "command/robot.h"
 #include "commands.h"
 #include "farm.h"
@@ -95,6 +96,7 @@ struct OptimizeOptions {
   bool quiet = false;
   bool list = false;
   std::string robot;
+  std::string engine;
 };
 
 std::string duration(double s) {
@@ -203,6 +205,7 @@ int run_optimize(const OptimizeOptions& opt) {
   std::optional<model::RobotModel> loaded;
   try {
     loaded = command::load_robot(command::robot_dir_for(opt.robot, start, opt.preset));
+    command::apply_engine(opt.engine, start);
     settings = command::optimize_settings(start, opt.preset, {opt.free, opt.evals, opt.seed, opt.seconds});
   } catch (const command::CommandError& e) {
     std::fprintf(stderr, "pronk optimize: %s\n", e.what());
@@ -337,6 +340,7 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per roll-out (default: the preset's)");
   cmd->add_option("--out", opt->out, "Where to write the best preset (default optimized.json)");
   add_robot_option(cmd, opt->robot);
+  add_engine_option(cmd, opt->engine);
   cmd->add_option("--history", opt->history, "CSV of every roll-out's cost, terms and parameters");
   cmd->add_option("--checkpoint", opt->checkpoint, "Checkpoint written after each generation (default OUT.checkpoint.json)");
   cmd->add_option("--resume", opt->resume, "Continue from a checkpoint");

@@ -68,6 +68,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--x264", opt->x264_preset, "x264 speed preset (default veryfast; ultrafast encodes faster, 4x larger)");
   cmd->add_flag("--quiet", opt->quiet, "No progress or summary");
   add_robot_option(cmd, opt->robot);
+  add_engine_option(cmd, opt->engine);
   cmd->callback([opt] { set_exit_status(run_render_cli(*opt)); });
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "command/engine.h"
 #include "command/robot.h"
 #include "command/stress.h"
 #include "commands.h"
@@ -30,6 +31,7 @@ struct StressCliOptions {
   std::vector<std::string> only;
   std::string trace;
   std::string robot;
+  std::string engine;
 };
 
 // `workers` ("3 ranks x 2 threads") only in an MPI job.
@@ -86,6 +88,7 @@ int run_stress_cli(const StressCliOptions& o) {
   std::optional<model::RobotModel> loaded;
   try {
     loaded = command::load_robot(command::robot_dir_for(o.robot, p, o.preset));
+    command::apply_engine(o.engine, p);
     command::check_stress_options(options);
     scenarios = command::stress_scenarios(p.setup(), options, loaded->figures());
   } catch (const command::CommandError& e) {
@@ -129,6 +132,7 @@ void add_stress_command(CLI::App& app) {
   cmd->add_option("--only", opt->only, "Run only these scenarios (names as in the table; repeat or comma-separate)")
       ->delimiter(',');
   add_robot_option(cmd, opt->robot);
+  add_engine_option(cmd, opt->engine);
   cmd->add_option("--trace", opt->trace, "With one --only scenario: write its telemetry CSV (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_stress_cli(*opt)); });
 }

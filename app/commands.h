@@ -24,6 +24,11 @@ inline void add_robot_option(CLI::App* cmd, std::string& robot) {
                   "\"robot\" field, else StarlETH");
 }
 
+// --engine bullet|mujoco on a command that rolls out (command/engine.h).
+inline void add_engine_option(CLI::App* cmd, std::string& engine) {
+  cmd->add_option("--engine", engine, "Physics engine: bullet or mujoco (default: the preset's simulation.engine, else bullet); eval also takes both");
+}
+
 // The GUI with its default options, for `pronk` without a subcommand.
 int run_gui_default();
 

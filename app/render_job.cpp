@@ -15,6 +15,7 @@
 
 #include "command/error.h"
 #include "gait/classify.h"
+#include "command/engine.h"
 #include "command/robot.h"
 #include "model/robot_model.h"
 #include "render/atomic_file.h"
@@ -94,6 +95,11 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
   } else {
     preset = load_preset(opt.preset, error);
     if (!preset) fail(error);
+  }
+  try {
+    command::apply_engine(opt.engine, *preset);
+  } catch (const command::CommandError& e) {
+    fail(e.what());
   }
   int width = 0, height = 0;
   constexpr int kMinSize = 32;

@@ -24,6 +24,7 @@ struct RenderOptions {
   int msaa = 0, snapshot_msaa = 4, crf = 20;
   std::string x264_preset = "veryfast";
   std::string robot;   // --robot (command/robot.h); empty: the preset's, else StarlETH
+  std::string engine;  // --engine (command/engine.h); empty: the preset's, else Bullet
 };
 
 // What was written.

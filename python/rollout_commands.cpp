@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "command/engine.h"
 #include "command/eval.h"
 #include "command/stress.h"
 #include "convert.h"
@@ -15,11 +16,6 @@ namespace py = pybind11;
 namespace pronk::python {
 namespace {
 
-// The physics engines this build has: Bullet only, but the keyword is there so that a
-// script written now names its engine.
-void check_engine(const std::string& engine) {
-  if (engine != "bullet") throw Error("engine " + engine + " is not built in; the engines are: bullet");
-}
 
 // {column: array of one value per control tick}, at full precision.
 py::dict trace_arrays(const rollout::TraceRecorder& trace) {
@@ -38,9 +34,9 @@ py::dict trace_arrays(const rollout::TraceRecorder& trace) {
 
 py::tuple rollout(const py::handle& preset_or_path, double seconds, const std::string& engine, bool noise, bool trace,
                   const std::string& robot) {
-  check_engine(engine);
-  const PresetObject p = as_preset(preset_or_path);
+  PresetObject p = as_preset(preset_or_path);
   p.validate();
+  command::apply_engine(engine, p.preset);
   const model::RobotModel model = robot_of(p, robot);
   rollout::TraceRecorder recorder;
   command::EvalRequest request{seconds, noise, {}};
@@ -75,7 +71,7 @@ py::object stress(const py::handle& preset_or_path, double seconds, int seeds, i
 
 void register_rollout_commands(py::module_& m) {
   m.def("rollout", &rollout, py::arg("preset"), py::kw_only(), py::arg("seconds") = 20.0,
-        py::arg("engine") = "bullet", py::arg("noise") = false, py::arg("trace") = false,
+        py::arg("engine") = "", py::arg("noise") = false, py::arg("trace") = false,
         py::arg("robot") = "",
         "One closed-loop roll-out, as `pronk eval`: returns (metrics, trace). metrics is the `pronk eval "
         "--json` document as a dict; trace (with trace=True, else None) is {column: numpy array} with one value "

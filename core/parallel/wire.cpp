@@ -65,6 +65,7 @@ std::vector<double> WireReader::f64s() {
 void write_setup(WireWriter& w, const rollout::Setup& s) {
   w.u64(s.motion.hip_height_fore_knots.size());
   w.u64(s.motion.hip_height_hind_knots.size());
+  w.u64(static_cast<std::uint64_t>(s.simulation.engine));   // not among the scalars
   std::vector<double> values;
   s.visit([&](std::string_view, const auto& v, const param::Range&) { values.push_back(v); });
   w.f64s(values);
@@ -76,6 +77,9 @@ rollout::Setup read_setup(WireReader& r) {
   if (fore > motion::kMaxKnots || hind > motion::kMaxKnots) throw WireError("a farm message holds a damaged setup");
   s.motion.hip_height_fore_knots.assign(fore, 0.0);
   s.motion.hip_height_hind_knots.assign(hind, 0.0);
+  const std::uint64_t engine = r.u64();
+  if (engine > static_cast<std::uint64_t>(sim::EngineKind::MuJoCo)) throw WireError("a farm message holds a damaged setup");
+  s.simulation.engine = static_cast<sim::EngineKind>(engine);
   const std::vector<double> values = r.f64s();
   std::size_t i = 0;
   s.visit([&](std::string_view, auto& v, const param::Range&) {

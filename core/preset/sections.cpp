@@ -40,10 +40,31 @@ void read_command(const Json& j, Preset& p, std::vector<param::FieldError>& erro
   read_fields(j, "command.", p.command, Fields::Optional, errors);
 }
 Json write_command(const Preset& p) { return write_fields(p.command); }
+// "engine" is a name, not a number: read here, the numbers by read_fields.
 void read_simulation(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
+  if (j.is_object() && j.contains("engine")) {
+    Json numbers = j;
+    const Json engine = numbers["engine"];
+    numbers.erase("engine");
+    const auto kind = engine.is_string() ? sim::parse_engine(engine.get<std::string>()) : std::nullopt;
+    if (kind)
+      p.simulation.engine = *kind;
+    else
+      errors.push_back({"simulation.engine", "simulation.engine is " +
+                                                 (engine.is_string() ? "\"" + engine.get<std::string>() + "\""
+                                                                     : detail::describe_type(engine)) +
+                                                 ", expected \"bullet\" or \"mujoco\""});
+    read_fields(numbers, "simulation.", p.simulation, Fields::Optional, errors);
+    return;
+  }
   read_fields(j, "simulation.", p.simulation, Fields::Optional, errors);
 }
-Json write_simulation(const Preset& p) { return write_fields(p.simulation); }
+// Written only when it is not the default, so that Bullet presets read as they always did.
+Json write_simulation(const Preset& p) {
+  Json j = write_fields(p.simulation);
+  if (p.simulation.engine != sim::EngineKind::Bullet) j["engine"] = sim::engine_name(p.simulation.engine);
+  return j;
+}
 
 constexpr std::array<Section, 7> kSections = {{
     {"gait", true, &read_gait, &write_gait},

@@ -50,9 +50,7 @@ ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup_i
   setup.simulation.actuator.delay_s += sc.extra_delay_s;
 
   const model::RobotModel physical = model.with_payload(sc.payload_kg, sc.payload_offset_m);
-  sim::WorldSettings ws;
-  ws.time_step_s = setup.simulation.time_step_s;
-  ws.ground_friction = setup.simulation.ground_friction;
+  sim::WorldSettings ws = world_settings(setup);
 
   // Terrain across the path, wide enough that a gait drifting sideways still meets it.
   const double edge = obstacle_edge_x(model, setup, sc.place, seconds);

@@ -14,6 +14,7 @@
 #include "actuate/actuator.h"
 #include "estimate/estimator_params.h"
 #include "param/scalar.h"
+#include "sim/engine_kind.h"
 #include "rollout/sensor.h"
 
 namespace pronk::rollout {
@@ -57,6 +58,9 @@ struct SimulationSettings : param::Visitable<SimulationSettings> {
   double state_estimator = 1.0;
   actuate::ActuatorParams actuator;
   double seed = 1;                 // sensor noise seed (a whole number)
+  // The physics engine ("engine" in files, "bullet" or "mujoco"): not a tunable number,
+  // so not in visit(); preset/sections.cpp reads and writes it.
+  sim::EngineKind engine = sim::EngineKind::Bullet;
   bool operator==(const SimulationSettings&) const = default;
 
   // What visit() walks (param::Visitable).

@@ -7,6 +7,15 @@
 #include "gait/legs.h"
 
 namespace pronk::rollout {
+
+sim::WorldSettings world_settings(const Setup& s) {
+  sim::WorldSettings w;
+  w.engine = s.simulation.engine;
+  w.time_step_s = s.simulation.time_step_s;
+  w.ground_friction = s.simulation.ground_friction;
+  return w;
+}
+
 namespace {
 
 const Setup& checked(const Setup& s) {
@@ -15,12 +24,6 @@ const Setup& checked(const Setup& s) {
   return s;
 }
 
-sim::WorldSettings world_settings(const Setup& s) {
-  sim::WorldSettings w;
-  w.time_step_s = s.simulation.time_step_s;
-  w.ground_friction = s.simulation.ground_friction;
-  return w;
-}
 
 // The settling stand: each joint holds the standing pose with the actuators' PD, on top
 // of the torque that carries the leg's share of the body's weight (the stance force of a

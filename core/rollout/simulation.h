@@ -18,6 +18,9 @@
 
 namespace pronk::rollout {
 
+// The physics settings a setup asks for: its engine, step and ground friction.
+sim::WorldSettings world_settings(const Setup& setup);
+
 class Simulation {
  public:
   // Throws std::invalid_argument listing every bad field if the setup is invalid.

@@ -77,6 +77,8 @@ Eigen::Isometry3d World::link_frame(int leg, int segment) const { return engine_
 
 const char* engine_name(EngineKind e) { return e == EngineKind::MuJoCo ? "mujoco" : "bullet"; }
 
+const char* available_engines() { return mujoco_available() ? "bullet, mujoco" : "bullet"; }
+
 std::optional<EngineKind> parse_engine(std::string_view name) {
   if (name == "bullet") return EngineKind::Bullet;
   if (name == "mujoco") return EngineKind::MuJoCo;

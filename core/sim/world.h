@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/robot_model.h"
+#include "sim/engine_kind.h"
 
 namespace pronk::sim {
 
@@ -21,13 +22,6 @@ using model::JointVector;
 using model::kNumJoints;
 using model::kNumLegs;
 using model::Vec3;
-
-enum class EngineKind { Bullet, MuJoCo };
-// "bullet", "mujoco"; and back (nullopt for another name).
-const char* engine_name(EngineKind e);
-std::optional<EngineKind> parse_engine(std::string_view name);
-// Whether this build has MuJoCo (PRONK_WITH_MUJOCO).
-bool mujoco_available();
 
 struct WorldSettings {
   EngineKind engine = EngineKind::Bullet;

@@ -79,3 +79,32 @@ TEST(CliEval, TheRobotComesFromThePresetAndAWrongRobotIsOneLine) {
   EXPECT_EQ(r.err.rfind("pronk eval: --robot: robot 'no_such_robot': no such folder", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
+
+// Issue 11's check: every shipped preset runs 20 s in MuJoCo too.
+class EveryPresetInMujoco : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryPresetInMujoco, Runs20SecondsWithoutAFall) {
+  const auto r = run_pronk(std::string("eval --json --engine mujoco --preset ") + preset(GetParam()));
+  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j.at("fell").get<bool>()) << GetParam() << ": " << j.at("fall_reason");
+  EXPECT_NEAR(j.at("seconds").get<double>(), 20.0, 1e-6);   // 20000 steps of 1 ms, summed
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, EveryPresetInMujoco,
+                         ::testing::Values("stand", "static_walk", "walking_trot", "trot", "running_trot", "flying_trot",
+                                           "pronk", "bound", "pace", "transverse_gallop", "a1/trot", "a1/bound"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '/') c = '_';
+                           return name;
+                         });
+
+TEST(CliEval, AnUnknownEngineIsOneLine) {
+  const auto r = run_pronk("eval --seconds 1 --engine ode --preset " + preset("trot"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("pronk eval: --engine ode: expected bullet or mujoco", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}

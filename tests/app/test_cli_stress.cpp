@@ -71,6 +71,23 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk", "a1/trot", "a1/bound"));
 
+// The same presets pass in the second engine (issue 11: a gait must not lean on Bullet).
+class FullyRobustInMujoco : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FullyRobustInMujoco, ScoresOneInTheStressSuite) {
+  const auto r = run_pronk(std::string("stress --json --engine mujoco --preset ") + preset(GetParam()));
+  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::string fell;
+  for (const auto& s : j["scenarios"])
+    if (!s["survived"].get<bool>()) fell += " " + s["name"].get<std::string>() + " (" + s["fall_reason"].get<std::string>() + ")";
+  EXPECT_DOUBLE_EQ(j.at("score").get<double>(), 1.0) << GetParam() << ":" << fell;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustInMujoco,
+                         ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk", "a1/trot", "a1/bound"));
+
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.
   auto r = run_pronk(std::string("stress --json --seconds 2 --robot ") + PRONK_SOURCE_DIR + "/assets/a1 --preset " +

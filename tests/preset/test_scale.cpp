@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "command/engine.h"
 #include "command/error.h"
 #include "command/robot.h"
 #include "model/robot_description.h"
@@ -114,4 +115,41 @@ TEST(PresetRobot, TheFieldRoundTripsAndPointsBackAtTheRobot) {
   EXPECT_EQ(command::robot_field_for(model::shipped_robots_dir() / "a1", "/tmp/x.json"), "a1");
   EXPECT_EQ(command::robot_field_for(model::shipped_robots_dir() / "starleth", "/tmp/x.json"), "");
   EXPECT_EQ(command::robot_field_for("/tmp/robots/mine", "/tmp/presets/x.json"), "../robots/mine");
+}
+
+TEST(PresetEngine, SimulationEngineIsANameWrittenOnlyWhenNotBullet) {
+  preset::Preset p = preset::load(kSource / "presets/trot.json");
+  EXPECT_EQ(p.simulation.engine, sim::EngineKind::Bullet);
+  EXPECT_EQ(preset::to_json_text(p).find("\"engine\""), std::string::npos);
+  p.simulation.engine = sim::EngineKind::MuJoCo;
+  const std::string text = preset::to_json_text(p);
+  EXPECT_NE(text.find("\"engine\": \"mujoco\""), std::string::npos);
+  EXPECT_EQ(preset::parse(text, "t.json"), p);
+  for (const std::string bad : {R"("ode")", "3", "null"}) {
+    std::string t = text;
+    t.replace(t.find("\"mujoco\""), 8, bad);
+    try {
+      preset::parse(t, "t.json");
+      FAIL() << bad;
+    } catch (const preset::PresetError& e) {
+      EXPECT_NE(std::string(e.what()).find("t.json: simulation.engine is"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("expected \"bullet\" or \"mujoco\""), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(PresetEngine, TheEngineOptionOverridesThePresetAndNamesWhatIsBuiltIn) {
+  preset::Preset p;
+  command::apply_engine("", p);
+  EXPECT_EQ(p.simulation.engine, sim::EngineKind::Bullet);
+  if (sim::mujoco_available()) {
+    command::apply_engine("mujoco", p);
+    EXPECT_EQ(p.simulation.engine, sim::EngineKind::MuJoCo);
+  }
+  try {
+    command::apply_engine("ode", p);
+    FAIL();
+  } catch (const command::CommandError& e) {
+    EXPECT_NE(std::string(e.what()).find("--engine ode: expected bullet or mujoco"), std::string::npos) << e.what();
+  }
 }

@@ -83,8 +83,19 @@ def test_errors_are_the_clis(pronk):
     with pytest.raises(pronk.Error) as raised:
         pronk.rollout(PRESETS / "trot.json", seconds=0)
     assert str(raised.value) == cli_error("eval", "--preset", PRESETS / "trot.json", "--seconds", 0)
-    with pytest.raises(pronk.Error, match="engine mujoco is not built in"):
-        pronk.rollout(PRESETS / "trot.json", seconds=1, engine="mujoco")
+    with pytest.raises(pronk.Error) as raised:
+        pronk.rollout(PRESETS / "trot.json", seconds=1, engine="ode")
+    assert str(raised.value) == cli_error("eval", "--preset", PRESETS / "trot.json", "--seconds", 1, "--engine", "ode")
+
+
+def test_the_engine_keyword_is_pronk_evals_engine_option(pronk):
+    rc, out, err = run_cli("eval", "--preset", PRESETS / "walking_trot.json", "--seconds", 1, "--engine", "mujoco",
+                           "--json")
+    assert rc == 0, err
+    in_mujoco, _ = pronk.rollout(PRESETS / "walking_trot.json", seconds=1, engine="mujoco")
+    in_bullet, _ = pronk.rollout(PRESETS / "walking_trot.json", seconds=1)
+    assert without_wall_clock(in_mujoco) == without_wall_clock(json.loads(out))
+    assert in_mujoco["body_height_m"] != in_bullet["body_height_m"], "another engine, another roll-out"
 
 
 def test_the_gil_is_released_during_a_rollout(pronk):
