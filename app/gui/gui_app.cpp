@@ -164,7 +164,11 @@ void GuiApp::sync_live_setup() {
     return;
   }
   try {
+    // Parameters change live; the physics engine cannot: the robot restarts in the new one
+    // (an undo of the engine switch, a preset of the other engine, a preview).
+    const bool new_engine = target->simulation.engine != live_->setup().simulation.engine;
     live_->set_setup(*target);
+    if (new_engine) live_->reset();
     setup_error_.clear();
   } catch (const std::invalid_argument& e) {
     // A cross-field condition (e.g. swing_lateral_start < swing_lateral_end): the robot

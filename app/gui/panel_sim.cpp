@@ -110,6 +110,24 @@ void GuiApp::draw_sim_window() {
     edit(noisy ? "sensor noise on" : "sensor noise off");
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0.01 rad, 0.05 rad/s, 1 cm (issue 4's level); simulation.sensor.* in Parameters");
+  // The physics engine: switching restarts the robot in the other one (terrain stays).
+  ImGui::TextUnformatted("engine");
+  ImGui::SameLine();
+  for (const sim::EngineKind e : {sim::EngineKind::Bullet, sim::EngineKind::MuJoCo}) {
+    const bool built = e == sim::EngineKind::Bullet || sim::mujoco_available();
+    ImGui::BeginDisabled(!built);
+    if (ImGui::RadioButton(sim::engine_name(e), setup_.simulation.engine == e) && setup_.simulation.engine != e) {
+      setup_.simulation.engine = e;
+      edit(std::string("engine ") + sim::engine_name(e));   // the robot restarts in it (sync_live_setup)
+    }
+    ImGui::EndDisabled();
+    note(e == sim::EngineKind::Bullet ? "sim.engine.bullet" : "sim.engine.mujoco");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip(built ? "simulation.engine: restarts the robot in this engine"
+                              : "this build has no MuJoCo (install libmujoco-dev and rebuild)");
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
   ImGui::End();
 }
 

@@ -149,5 +149,25 @@ TEST_F(GuiFastInput, TextTypedFastIntoANumericFieldKeepsEveryCharacter) {
   EXPECT_EQ(app().history().undo_size(), 1u);  // the typing is one edit
 }
 
+// The simulation panel's engine switch restarts the live robot in MuJoCo, which keeps
+// walking there, and Ctrl+Z brings Bullet back.
+TEST_F(GuiFastInput, TheEngineSwitchRestartsTheRobotInMujoco) {
+  if (!sim::mujoco_available()) GTEST_SKIP() << "this build has no MuJoCo";
+  const int resets = app().live().resets();
+  quick_click(at("sim.engine.mujoco"));
+  settle();
+  EXPECT_EQ(app().setup().simulation.engine, sim::EngineKind::MuJoCo);
+  EXPECT_EQ(app().live().setup().simulation.engine, sim::EngineKind::MuJoCo);
+  EXPECT_EQ(app().live().resets(), resets + 1);
+  gui_->frames(120);   // 2 s of the walking trot in MuJoCo
+  EXPECT_GT(app().live().sim().state().base_pose.translation().z(), 0.3);
+  EXPECT_FALSE(app().live().fell());
+  gui_->tap(keys::kZ, /*ctrl=*/true);
+  settle();
+  EXPECT_EQ(app().setup().simulation.engine, sim::EngineKind::Bullet);
+  EXPECT_EQ(app().live().setup().simulation.engine, sim::EngineKind::Bullet);
+  EXPECT_EQ(app().live().resets(), resets + 2);
+}
+
 }  // namespace
 }  // namespace pronk::test
