@@ -8,3 +8,8 @@ target_link_libraries(pronk_bench PRIVATE pronk_core benchmark::benchmark CLI11:
 # The GUI's input queue (bench_input_queue.cpp).
 target_link_libraries(pronk_bench PRIVATE pronk_gui)
 target_compile_definitions(pronk_bench PRIVATE PRONK_SOURCE_DIR="${PRONK_SOURCE_DIR}")
+# The plain-MuJoCo comparison of bench_physics.cpp (issue 11's 1.2x target).
+if(PRONK_WITH_MUJOCO)
+  target_link_libraries(pronk_bench PRIVATE pronk_mujoco_lib)
+  target_compile_definitions(pronk_bench PRIVATE PRONK_BENCH_MUJOCO)
+endif()

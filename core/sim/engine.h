@@ -5,6 +5,7 @@
 // the robot and reports its contacts. No engine type appears here.
 #include <Eigen/Geometry>
 #include <memory>
+#include <string>
 
 #include "sim/world.h"
 
@@ -35,5 +36,8 @@ class Engine {
 std::unique_ptr<Engine> make_bullet_engine(const model::RobotModel& model, const WorldSettings& settings);
 // Throws std::runtime_error when this build has no MuJoCo (PRONK_WITH_MUJOCO off).
 std::unique_ptr<Engine> make_mujoco_engine(const model::RobotModel& model, const WorldSettings& settings);
+// The MJCF text the MuJoCo engine loads (for pronk_bench's plain-MuJoCo comparison and
+// for looking at; PRONK_MUJOCO_XML=F also writes it). Empty without MuJoCo.
+std::string mujoco_model_xml(const model::RobotModel& model, const WorldSettings& settings);
 
 }  // namespace pronk::sim

@@ -7,6 +7,8 @@ namespace pronk::sim {
 
 bool mujoco_available() { return false; }
 
+std::string mujoco_model_xml(const model::RobotModel&, const WorldSettings&) { return {}; }
+
 std::unique_ptr<Engine> make_mujoco_engine(const model::RobotModel&, const WorldSettings&) {
   throw std::runtime_error("engine mujoco is not built in (install libmujoco-dev and rebuild); the engines are: bullet");
 }

@@ -293,6 +293,10 @@ class MujocoEngine final : public Engine {
 
 bool mujoco_available() { return true; }
 
+std::string mujoco_model_xml(const model::RobotModel& model, const WorldSettings& settings) {
+  return mjcf(model, settings, {});
+}
+
 std::unique_ptr<Engine> make_mujoco_engine(const model::RobotModel& model, const WorldSettings& settings) {
   return std::make_unique<MujocoEngine>(model, settings);
 }
