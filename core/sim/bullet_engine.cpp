@@ -257,12 +257,7 @@ void BulletEngine::read(RobotState& s) const {
     s.q[j] = I.body->getJointPos(j);
     s.dq[j] = I.body->getJointVel(j);
   }
-  for (auto& f : s.feet) {
-    f.contact = false;
-    f.force.setZero();
-  }
-  s.base_contact = false;
-  s.knee_contact.fill(false);
+  clear_contacts(s);
 
   // Contact forces: the solver's impulses on each manifold point, divided by the step.
   auto& dispatcher = const_cast<btCollisionDispatcher&>(I.dispatcher);
@@ -285,16 +280,7 @@ void BulletEngine::read(RobotState& s) const {
                        eig(pt.m_lateralFrictionDir2) * pt.m_appliedImpulseLateral2) /
                settings.time_step_s;
     }
-    if (!touching) continue;
-    const int link = robot->m_link;
-    if (link < 0) {
-      s.base_contact = true;
-    } else if (link % 3 == 2) {
-      s.feet[link / 3].contact = true;
-      s.feet[link / 3].force += force;
-    } else if (link % 3 == 1) {
-      s.knee_contact[link / 3] = true;
-    }
+    if (touching) record_contact(s, robot->m_link, force);
   }
 }
 

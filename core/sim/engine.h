@@ -33,6 +33,30 @@ class Engine {
   virtual Eigen::Isometry3d link_frame(int link) const = 0;
 };
 
+// What a contact between robot link `link` (-1 the trunk, 3 leg + segment) and the ground
+// means for the state, the same in both engines: a shank carries the foot (its force is
+// summed), a thigh touching is a knee on the ground, the trunk touching is reported.
+inline void record_contact(RobotState& s, int link, const Vec3& force_on_robot) {
+  if (link < 0) {
+    s.base_contact = true;
+  } else if (link % 3 == 2) {
+    s.feet[link / 3].contact = true;
+    s.feet[link / 3].force += force_on_robot;
+  } else if (link % 3 == 1) {
+    s.knee_contact[link / 3] = true;
+  }
+}
+
+// Forgets the contacts of the previous step before an engine records the new ones.
+inline void clear_contacts(RobotState& s) {
+  for (auto& f : s.feet) {
+    f.contact = false;
+    f.force.setZero();
+  }
+  s.base_contact = false;
+  s.knee_contact.fill(false);
+}
+
 std::unique_ptr<Engine> make_bullet_engine(const model::RobotModel& model, const WorldSettings& settings);
 // Throws std::runtime_error when this build has no MuJoCo (PRONK_WITH_MUJOCO off).
 std::unique_ptr<Engine> make_mujoco_engine(const model::RobotModel& model, const WorldSettings& settings);

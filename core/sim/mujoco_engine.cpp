@@ -200,12 +200,7 @@ class MujocoEngine final : public Engine {
       s.q[j] = d_->qpos[qpos_[j]];
       s.dq[j] = d_->qvel[dof_[j]];
     }
-    for (auto& f : s.feet) {
-      f.contact = false;
-      f.force.setZero();
-    }
-    s.base_contact = false;
-    s.knee_contact.fill(false);
+    clear_contacts(s);
     for (int i = 0; i < d_->ncon; ++i) {
       const mjContact& c = d_->contact[i];
       const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
@@ -218,15 +213,7 @@ class MujocoEngine final : public Engine {
       Vec3 force = Vec3::Zero();
       for (int k = 0; k < 3; ++k) force += f[k] * Vec3(c.frame[3 * k], c.frame[3 * k + 1], c.frame[3 * k + 2]);
       if (robot1) force = -force;
-      const int link = (robot1 ? b1 : b2) - base_ - 1;
-      if (link < 0) {
-        s.base_contact = true;
-      } else if (link % 3 == 2) {
-        s.feet[link / 3].contact = true;
-        s.feet[link / 3].force += force;
-      } else if (link % 3 == 1) {
-        s.knee_contact[link / 3] = true;
-      }
+      record_contact(s, (robot1 ? b1 : b2) - base_ - 1, force);
     }
   }
 

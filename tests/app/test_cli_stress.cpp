@@ -2,6 +2,8 @@
 // the shipped presets that pass it in full (docs/results.md lists the others' scores).
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -54,39 +56,27 @@ TEST(CliStress, BadInputIsOneClearError) {
   EXPECT_NE(r.err.find("--threads: Value -5 not in range 0 to 1024"), std::string::npos) << r.err;
 }
 
-class FullyRobustPreset : public ::testing::TestWithParam<const char*> {};
+// The presets that pass the whole suite today, in each engine (issue 11: a gait must not
+// lean on Bullet); issue 10 tracks the rest (docs/results.md). a1/*: the Unitree A1's
+// gaits (their "robot" field picks the robot, and its disturbances).
+class FullyRobustPreset : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
-  const auto r = run_pronk(std::string("stress --json --preset ") + preset(GetParam()));
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  std::string fell;
-  for (const auto& s : j["scenarios"])
-    if (!s["survived"].get<bool>()) fell += " " + s["name"].get<std::string>() + " (" + s["fall_reason"].get<std::string>() + ")";
-  EXPECT_DOUBLE_EQ(j.at("score").get<double>(), 1.0) << GetParam() << ":" << fell;
-}
-
-// The presets that pass the whole suite today; issue 10 tracks the rest (docs/results.md).
-// a1/*: the Unitree A1's gaits (their "robot" field picks the robot, and its disturbances).
-INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
-                         ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk", "a1/trot", "a1/bound"));
-
-// The same presets pass in the second engine (issue 11: a gait must not lean on Bullet).
-class FullyRobustInMujoco : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(FullyRobustInMujoco, ScoresOneInTheStressSuite) {
-  const auto r = run_pronk(std::string("stress --json --engine mujoco --preset ") + preset(GetParam()));
+  const auto [name, engine] = GetParam();
+  const auto r = run_pronk(std::string("stress --json --engine ") + engine + " --preset " + preset(name));
   if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::string fell;
   for (const auto& s : j["scenarios"])
     if (!s["survived"].get<bool>()) fell += " " + s["name"].get<std::string>() + " (" + s["fall_reason"].get<std::string>() + ")";
-  EXPECT_DOUBLE_EQ(j.at("score").get<double>(), 1.0) << GetParam() << ":" << fell;
+  EXPECT_DOUBLE_EQ(j.at("score").get<double>(), 1.0) << name << " in " << engine << ":" << fell;
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustInMujoco,
-                         ::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk", "a1/trot", "a1/bound"));
+INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
+                         ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
+                                                              "a1/trot", "a1/bound"),
+                                            ::testing::Values("bullet", "mujoco")));
 
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.

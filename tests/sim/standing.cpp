@@ -2,6 +2,11 @@
 
 namespace pronk::sim::test_support {
 
+const model::RobotModel& starleth() {
+  static const model::RobotModel m = model::RobotModel::load_default();
+  return m;
+}
+
 JointVector standing_pose(const model::RobotModel& m, double hip_height) {
   JointVector q;
   for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -4,6 +4,9 @@
 
 namespace pronk::sim::test_support {
 
+// The shipped StarlETH model, loaded once.
+const model::RobotModel& starleth();
+
 // Joint angles with every foot straight below its hip, hips `hip_height` above ground.
 JointVector standing_pose(const model::RobotModel& m, double hip_height);
 // The rigid-joint PD of ETH's simulation (starleth.md): HAA 70/3.1, HFE 70/3.2, KFE 26/0.2.

@@ -14,10 +14,7 @@ namespace ts = pronk::sim::test_support;
 
 namespace {
 
-const RobotModel& starleth() {
-  static const RobotModel m = RobotModel::load_default();
-  return m;
-}
+using ts::starleth;
 
 WorldSettings in(EngineKind e, WorldSettings s = {}) {
   s.engine = e;

@@ -10,10 +10,7 @@ using namespace pronk::model;
 namespace ts = pronk::sim::test_support;
 
 namespace {
-const RobotModel& starleth() {
-  static const RobotModel m = RobotModel::load_default();
-  return m;
-}
+using ts::starleth;
 
 // Every test here runs in each engine this build has (Bullet, and MuJoCo when built).
 class WorldInEachEngine : public ::testing::TestWithParam<EngineKind> {
