@@ -70,6 +70,9 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
           break;
       }
     }
+    // No draw depends on it: the same seed gives the same disturbances either way.
+    if (s.cross_engine >= 0.5 && k % 2 == 1)
+      sc.engine = setup.simulation.engine == sim::EngineKind::Bullet ? sim::EngineKind::MuJoCo : sim::EngineKind::Bullet;
     out.push_back(sc);
   }
   return out;

@@ -140,6 +140,7 @@ void write_scenario(WireWriter& w, const rollout::Scenario& s) {
   w.f64(s.noise_scale);
   w.f64(s.noise_seed);
   w.f64(s.extra_delay_s);
+  w.u64(s.engine ? 1 + static_cast<std::uint64_t>(*s.engine) : 0);
 }
 
 rollout::Scenario read_scenario(WireReader& r) {
@@ -171,6 +172,9 @@ rollout::Scenario read_scenario(WireReader& r) {
   s.noise_scale = r.f64();
   s.noise_seed = r.f64();
   s.extra_delay_s = r.f64();
+  const std::uint64_t engine = r.u64();
+  if (engine > 1 + static_cast<std::uint64_t>(sim::EngineKind::MuJoCo)) throw WireError("a farm message holds an unknown engine");
+  if (engine > 0) s.engine = static_cast<sim::EngineKind>(engine - 1);
   return s;
 }
 

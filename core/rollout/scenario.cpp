@@ -48,6 +48,7 @@ ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup_i
     setup.simulation.seed = sc.noise_seed;
   }
   setup.simulation.actuator.delay_s += sc.extra_delay_s;
+  if (sc.engine) setup.simulation.engine = *sc.engine;
 
   const model::RobotModel physical = model.with_payload(sc.payload_kg, sc.payload_offset_m);
   sim::WorldSettings ws = world_settings(setup);

@@ -49,6 +49,9 @@ struct Scenario {
   double noise_scale = 1.0;         // of the robot-like level
   double noise_seed = 1;
   double extra_delay_s = 0.0;       // added to the actuators' delay
+  // The physics engine of this roll-out instead of the setup's (the robust cost's
+  // cross-engine roll-outs, optimize/robust.h); none: the setup's.
+  std::optional<sim::EngineKind> engine;
 };
 
 // The roll-out of one scenario: its metrics, and whether the robot got to the obstacle.

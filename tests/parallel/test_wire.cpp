@@ -93,6 +93,7 @@ TEST(Wire, EveryScenarioFieldArrives) {
   s.noise_scale = 0.7;
   s.noise_seed = 12345;
   s.extra_delay_s = 0.0025;
+  s.engine = sim::EngineKind::MuJoCo;
   const rollout::Scenario b = round_trip(s, parallel::write_scenario, parallel::read_scenario);
   EXPECT_EQ(b.name, s.name);
   ASSERT_EQ(b.pushes.size(), 2u);
@@ -114,9 +115,10 @@ TEST(Wire, EveryScenarioFieldArrives) {
   EXPECT_EQ(b.noise_scale, s.noise_scale);
   EXPECT_EQ(b.noise_seed, s.noise_seed);
   EXPECT_EQ(b.extra_delay_s, s.extra_delay_s);
+  EXPECT_EQ(b.engine, s.engine);
   // A field added to Scenario changes its size: add it to parallel/wire.cpp and above,
   // then update this number.
-  EXPECT_EQ(sizeof(rollout::Scenario), 184u);
+  EXPECT_EQ(sizeof(rollout::Scenario), 192u);
   // No ground friction given stays none.
   const rollout::Scenario plain = round_trip(rollout::Scenario{}, parallel::write_scenario, parallel::read_scenario);
   EXPECT_FALSE(plain.ground_friction.has_value());

@@ -88,6 +88,28 @@ TEST(Scenario, PayloadAddsMassOffCentre) {
   EXPECT_GT(heavy.base().inertia(2, 2), starleth().base().inertia(2, 2));
 }
 
+TEST(RobustSampling, CrossEngineRunsEverySecondRolloutInTheOtherEngineWithTheSameDraws) {
+  optimize::ScenarioSampling s;
+  s.rollouts = 6;
+  const auto plain = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  s.cross_engine = 1;
+  const auto mixed = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  ASSERT_EQ(mixed.size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_FALSE(plain[k].engine);
+    if (k % 2 == 1)
+      EXPECT_EQ(mixed[k].engine, sim::EngineKind::MuJoCo) << k;
+    else
+      EXPECT_FALSE(mixed[k].engine) << k;
+    EXPECT_EQ(mixed[k].payload_kg, plain[k].payload_kg);
+    EXPECT_EQ(mixed[k].pushes.size(), plain[k].pushes.size());
+    EXPECT_EQ(mixed[k].terrain, plain[k].terrain);
+  }
+  rollout::Setup in_mujoco = walking_trot();
+  in_mujoco.simulation.engine = sim::EngineKind::MuJoCo;
+  EXPECT_EQ(optimize::sample_scenarios(s, in_mujoco, 3, 7, 1.0, 1.0)[1].engine, sim::EngineKind::Bullet);
+}
+
 TEST(RobustSampling, SameScenariosForTheSameSeedAndGeneration) {
   optimize::ScenarioSampling s;
   s.rollouts = 6;
