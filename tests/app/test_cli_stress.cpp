@@ -76,7 +76,13 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
                                                               "a1/trot", "a1/bound"),
-                                            ::testing::Values("bullet", "mujoco")));
+                                            ::testing::Values("bullet", "mujoco")),
+                         [](const auto& info) {
+                           std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                           for (char& c : name)
+                             if (c == '/') c = '_';
+                           return name;
+                         });
 
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.
