@@ -130,7 +130,7 @@ int run_eval(const EvalOptions& opt) {
   const bool both = opt.engine == "both";
   try {
     command::check_eval_request(request);
-    loaded = command::load_robot(command::robot_dir_for(opt.robot, p, opt.preset));
+    loaded = command::load_robot_for(opt.robot, p, opt.preset);
     command::apply_engine(both ? "mujoco" : opt.engine, p);   // both: MuJoCo must be built in
     if (both && !opt.trace.empty()) throw command::CommandError("--trace takes one engine, not --engine both");
   } catch (const command::CommandError& e) {

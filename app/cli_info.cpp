@@ -26,7 +26,7 @@ int run_info(const InfoOptions& opt) {
     if (!opt.urdf.empty())
       m = model::RobotModel::load(opt.urdf);
     else
-      m = command::load_robot(command::robot_dir_for(opt.robot, {}, {}));
+      m = command::load_robot_for(opt.robot, {}, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pronk info: %s\n", e.what());
     return 1;

@@ -204,7 +204,7 @@ int run_optimize(const OptimizeOptions& opt) {
   optimize::OptimizationSettings settings;
   std::optional<model::RobotModel> loaded;
   try {
-    loaded = command::load_robot(command::robot_dir_for(opt.robot, start, opt.preset));
+    loaded = command::load_robot_for(opt.robot, start, opt.preset);
     command::apply_engine(opt.engine, start);
     settings = command::optimize_settings(start, opt.preset, {opt.free, opt.evals, opt.seed, opt.seconds});
   } catch (const command::CommandError& e) {

@@ -87,7 +87,7 @@ int run_stress_cli(const StressCliOptions& o) {
   std::vector<rollout::Scenario> scenarios;
   std::optional<model::RobotModel> loaded;
   try {
-    loaded = command::load_robot(command::robot_dir_for(o.robot, p, o.preset));
+    loaded = command::load_robot_for(o.robot, p, o.preset);
     command::apply_engine(o.engine, p);
     command::check_stress_options(options);
     scenarios = command::stress_scenarios(p.setup(), options, loaded->figures());

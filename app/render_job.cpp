@@ -157,7 +157,7 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
 
   model::RobotModel robot;
   try {
-    robot = command::load_robot(command::robot_dir_for(opt.robot, *preset, opt.preset));
+    robot = command::load_robot_for(opt.robot, *preset, opt.preset);
   } catch (const command::CommandError& e) {
     fail(e.what());
   }

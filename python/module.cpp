@@ -20,7 +20,7 @@ void register_optimize_command(py::module_& m);
 void register_render_command(py::module_& m);
 
 model::RobotModel robot_of(const PresetObject& p, const std::string& robot) {
-  return command::load_robot(command::robot_dir_for(robot, p.preset, p.source));
+  return command::load_robot_for(robot, p.preset, p.source);
 }
 
 PresetObject as_preset(const py::handle& preset_or_path) {

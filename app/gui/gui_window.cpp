@@ -115,7 +115,7 @@ int run_gui_window(const GuiWindowOptions& opt) {
   }
   model::RobotModel robot;
   try {
-    robot = pronk::command::load_robot(pronk::command::robot_dir_for(opt.robot, preset, opt.preset));
+    robot = pronk::command::load_robot_for(opt.robot, preset, opt.preset);
   } catch (const pronk::command::CommandError& e) {
     std::fprintf(stderr, "pronk gui: %s\n", e.what());
     return 1;

@@ -49,4 +49,9 @@ model::RobotModel load_robot(const std::filesystem::path& robot_dir) {
   }
 }
 
+model::RobotModel load_robot_for(const std::string& robot_option, const preset::Preset& preset,
+                                 const std::filesystem::path& preset_file) {
+  return load_robot(robot_dir_for(robot_option, preset, preset_file));
+}
+
 }  // namespace pronk::command

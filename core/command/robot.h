@@ -25,4 +25,9 @@ std::string robot_field_for(const std::filesystem::path& robot_dir, const std::f
 // description's or the URDF's one-line message.
 model::RobotModel load_robot(const std::filesystem::path& robot_dir);
 
+// Both in one: the model of the robot a command on `preset` (read from `preset_file`)
+// runs, by the rule above.
+model::RobotModel load_robot_for(const std::string& robot_option, const preset::Preset& preset,
+                                 const std::filesystem::path& preset_file);
+
 }  // namespace pronk::command

@@ -260,10 +260,9 @@ void BulletEngine::read(RobotState& s) const {
   clear_contacts(s);
 
   // Contact forces: the solver's impulses on each manifold point, divided by the step.
-  auto& dispatcher = const_cast<btCollisionDispatcher&>(I.dispatcher);
-  const int n = dispatcher.getNumManifolds();
+  const int n = I.dispatcher.getNumManifolds();
   for (int m = 0; m < n; ++m) {
-    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const btPersistentManifold* manifold = I.dispatcher.getManifoldByIndexInternal(m);
     const auto* c0 = btMultiBodyLinkCollider::upcast(manifold->getBody0());
     const auto* c1 = btMultiBodyLinkCollider::upcast(manifold->getBody1());
     if ((c0 != nullptr) == (c1 != nullptr)) continue;  // robot-robot or static-static
