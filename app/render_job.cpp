@@ -21,13 +21,13 @@
 #include "render/atomic_file.h"
 #include "render/camera.h"
 #include "render/contact_sheet.h"
-#include "render/gl_loader.h"
 #include "render/offscreen_context.h"
 #include "render/overlay_renderer.h"
 #include "render/scene_from_state.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
 #include "preset/preset.h"
+#include "frame_workers.h"
 #include "render_source.h"
 
 namespace pronk::app {
@@ -150,6 +150,7 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
   if (opt.msaa < 0 || opt.msaa > 16) fail("--msaa must be in 0..16");
   if (opt.snapshot_msaa < 0 || opt.snapshot_msaa > 16) fail("--snapshot-msaa must be in 0..16");
   if (opt.crf < 0 || opt.crf > 51) fail("--crf must be in 0..51");
+  if (opt.threads < 0 || opt.threads > 64) fail("--threads must be in 0..64 (0: one per core)");
   static const char* const kX264Presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
                                              "medium",    "slow",      "slower",   "veryslow"};
   if (std::find(std::begin(kX264Presets), std::end(kX264Presets), opt.x264_preset) == std::end(kX264Presets))
@@ -163,25 +164,20 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
   }
 
 
-  // The encoder has a thread of its own; llvmpipe gets the other cores unless told
-  // otherwise (on 2 cores this halves its threading overhead, measured in docs/results.md).
-  if (!std::getenv("LP_NUM_THREADS")) {
-    const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
-    setenv("LP_NUM_THREADS", std::to_string(cores - 1).c_str(), 0);
-  }
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Each drawing thread rasterizes its own frames (FrameWorkers), so llvmpipe needs no
+  // threads of its own: they would only take turns with the drawing threads for the cores.
+  if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "0", 0);
   RenderSummary summary;
   summary.frames = frames;
   summary.width = width;
   summary.height = height;
   summary.snapshot_frame = opt.snapshot.empty() ? -1 : snapshot_frame;
   try {
-    render::OffscreenContext context(width, height);
     render::RenderSettings settings;
     settings.shadows = !opt.no_shadows;
     settings.msaa_samples = opt.msaa;
-    render::SceneRenderer renderer(settings);
-    std::unique_ptr<render::OverlayRenderer> overlay;
-    if (!opt.no_overlay) overlay = std::make_unique<render::OverlayRenderer>(height);
+    FrameWorkers workers(threads, width, height, settings, !opt.no_overlay);
     std::unique_ptr<render::VideoWriter> video;
     if (!opt.out.empty()) {
       render::VideoSettings vs;
@@ -203,9 +199,9 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
     if (!robot.source_dir().empty() && robot.source_dir() != model::RobotModel::default_urdf_path().parent_path())
       title = robot.name() + "  \u00b7  " + title;
     if (!opt.quiet)
-      std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s\n", preset->name.c_str(),
-                   gait_label.c_str(), source->description().c_str(), frames, width, height, opt.fps,
-                   render::gl_renderer_string().c_str());
+      std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s, %d drawing thread%s\n",
+                   preset->name.c_str(), gait_label.c_str(), source->description().c_str(), frames, width, height,
+                   opt.fps, workers.renderer_name().c_str(), threads, threads == 1 ? "" : "s");
 
     // The named views frame StarlETH; another robot is framed at its own size (a ratio of
     // exactly 1 for StarlETH, whose pictures stay as they were).
@@ -225,12 +221,30 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
     const std::vector<int> picks =
         opt.contact_sheet.empty() ? std::vector<int>{} : render::contact_sheet_picks(frames, opt.sheet_frames);
     std::vector<render::Image> sheet_tiles;
-    render::Image frame, snapshot;
+    render::Image snapshot;
+    DrawnFrame drawn;
     double sim_s = 0;
     const auto start = Clock::now();
     const double cpu_start = process_cpu_s();
     auto last_report = start;
     std::size_t next_pick = 0;
+    // The oldest frame in flight goes to the video, snapshot and sheet, in frame order.
+    auto take_one = [&] {
+      workers.take(drawn);
+      if (!drawn.snapshot.empty()) std::swap(snapshot, drawn.snapshot);
+      if (video) video->add_frame(drawn.yuv);
+      if (next_pick < picks.size() && picks[next_pick] == drawn.index) {
+        sheet_tiles.push_back(render::downscale(drawn.image, opt.sheet_tile_width));
+        ++next_pick;
+      }
+      const auto now = Clock::now();
+      if (!opt.quiet && (std::chrono::duration<double>(now - last_report).count() > 1.0 || drawn.index + 1 == frames)) {
+        last_report = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        std::fprintf(stderr, "pronk render: frame %d/%d (%3.0f%%), %.1f frames/s\n", drawn.index + 1, frames,
+                     100.0 * (drawn.index + 1) / frames, (drawn.index + 1) / wall);
+      }
+    };
     for (int i = 0; i < frames; ++i) {
       if (stop) throw render::RenderError("interrupted; no output was written");
       const double t = double(i) / opt.fps;
@@ -241,11 +255,13 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
       std::array<bool, gait::kNumLegs> contact{};
       for (int leg = 0; leg < gait::kNumLegs; ++leg) contact[leg] = state.feet[leg].contact;
       strip.add(aps, f.gait, contact);
-      const auto t1 = Clock::now();
+      sim_s += std::chrono::duration<double>(Clock::now() - t0).count();
 
-      const render::Scene scene = render::scene_from_state(robot, state, source->terrain(), scene_options, &trails);
-      const render::Camera cam = camera.update(state.base_pose.translation(), 1.0 / opt.fps);
-      render::OverlayInfo info;
+      FrameJob job;
+      job.index = i;
+      job.scene = render::scene_from_state(robot, state, source->terrain(), scene_options, &trails);
+      job.camera = camera.update(state.base_pose.translation(), 1.0 / opt.fps);
+      render::OverlayInfo& info = job.info;
       info.title = title;
       info.subtitle = source->description();
       if (f.fell) info.subtitle += "; fell";
@@ -254,32 +270,17 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
       info.speed_mps = std::round(state.base_linear_velocity.x() * 100.0) / 100.0 + 0.0;
       info.aps = aps;
       info.gait = f.gait;
-      info.strip = &strip;
-      auto draw_frame = [&](render::Image& out) {
-        renderer.render(scene, cam, width, height);
-        if (overlay) overlay->draw(info, width, height);
-        context.read_pixels(out);
-      };
+      job.strip = strip;
       // The snapshot is one picture, not a stream: it gets its own multisampled render.
-      if (i == snapshot_frame && !opt.snapshot.empty()) {
-        renderer.set_msaa_samples(opt.snapshot_msaa);
-        draw_frame(snapshot);
-        renderer.set_msaa_samples(opt.msaa);
-      }
-      draw_frame(frame);
-      if (video) video->add_frame(frame);
-      const auto t3 = Clock::now();
-      if (next_pick < picks.size() && picks[next_pick] == i) {
-        sheet_tiles.push_back(render::downscale(frame, opt.sheet_tile_width));
-        ++next_pick;
-      }
-      sim_s += std::chrono::duration<double>(t1 - t0).count();
-      if (!opt.quiet && (std::chrono::duration<double>(t3 - last_report).count() > 1.0 || i + 1 == frames)) {
-        last_report = t3;
-        const double wall = std::chrono::duration<double>(t3 - start).count();
-        std::fprintf(stderr, "pronk render: frame %d/%d (%3.0f%%), %.1f frames/s\n", i + 1, frames,
-                     100.0 * (i + 1) / frames, (i + 1) / wall);
-      }
+      if (i == snapshot_frame && !opt.snapshot.empty()) job.snapshot_msaa = opt.snapshot_msaa;
+      job.want_yuv = video != nullptr;
+      job.want_rgb = std::find(picks.begin(), picks.end(), i) != picks.end();
+      if (workers.in_flight() == workers.capacity()) take_one();
+      workers.submit(std::move(job));
+    }
+    while (workers.in_flight() > 0) {
+      if (stop) throw render::RenderError("interrupted; no output was written");
+      take_one();
     }
     if (video) video->finish();
     if (!opt.snapshot.empty()) render::write_png(snapshot, opt.snapshot);

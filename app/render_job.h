@@ -23,6 +23,7 @@ struct RenderOptions {
   bool no_shadows = false, no_overlay = false, forces = false, trails = false, quiet = false, standing = false;
   int msaa = 0, snapshot_msaa = 4, crf = 20;
   std::string x264_preset = "veryfast";
+  int threads = 0;     // --threads: frames drawn at once, each on its own OSMesa context; 0: one per core
   std::string robot;   // --robot (command/robot.h); empty: the preset's, else StarlETH
   std::string engine;  // --engine (command/engine.h); empty: the preset's, else Bullet
 };

@@ -31,6 +31,7 @@ add_library(pronk_render STATIC
   image.cpp
   contact_sheet.cpp
   video_writer.cpp
+  yuv_frame.cpp
   video_reader.cpp
   camera.cpp
   meshes.cpp

@@ -51,11 +51,16 @@ Image OffscreenContext::read_pixels() {
   return image;
 }
 
-void OffscreenContext::read_pixels(Image& out) {
-  if (out.width != width_ || out.height != height_) out = Image(width_, height_);
+const unsigned char* OffscreenContext::finish_rgba() {
   // OSMesa's contract: once glFinish returns, the frame is in the buffer we gave it
   // (RGBA, rows bottom-up). Reading it there saves the copy glReadPixels would make.
   glFinish();
+  return impl_->buffer.data();
+}
+
+void OffscreenContext::read_pixels(Image& out) {
+  if (out.width != width_ || out.height != height_) out = Image(width_, height_);
+  finish_rgba();
   for (int y = 0; y < height_; ++y) {
     const unsigned char* src = &impl_->buffer[static_cast<std::size_t>(height_ - 1 - y) * width_ * 4];
     unsigned char* dst = out.pixel(0, y);

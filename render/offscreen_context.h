@@ -26,6 +26,9 @@ class OffscreenContext {
   Image read_pixels();
   // The same into an existing image of the right size (no allocation per frame).
   void read_pixels(Image& out);
+  // Waits for the GL commands issued so far and returns the default framebuffer as it
+  // is: RGBA, bottom row first, width() * height() * 4 bytes, valid until the next draw.
+  const unsigned char* finish_rgba();
 
   // Largest width or height accepted by the constructor.
   static constexpr int kMaxSize = 8192;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 
 namespace pronk::render {
 
@@ -18,8 +19,17 @@ constexpr const char* kBoldFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSa
 
 float frame_scale(int height) { return std::max(0.4f, float(height) / 720.0f); }
 
-// Restores the ImGui context that was current before, so the GUI's own context survives.
+// ImGui's current context is one process-wide pointer (Debian's libimgui has no
+// thread-local one), so overlays drawing on several threads (FrameWorkers) take turns.
+std::recursive_mutex& imgui_turn() {
+  static std::recursive_mutex m;
+  return m;
+}
+
+// Restores the ImGui context that was current before, so the GUI's own context survives;
+// holds the ImGui turn meanwhile.
 struct ContextSwitch {
+  std::lock_guard<std::recursive_mutex> turn{imgui_turn()};
   ImGuiContext* previous;
   explicit ContextSwitch(ImGuiContext* c) : previous(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(c); }
   ~ContextSwitch() { ImGui::SetCurrentContext(previous); }
@@ -36,6 +46,7 @@ struct OverlayRenderer::Impl {
 
 OverlayRenderer::OverlayRenderer(int frame_height) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
+  std::lock_guard turn(imgui_turn());
   ImGuiContext* previous = ImGui::GetCurrentContext();
   d.context = ImGui::CreateContext();
   ContextSwitch use(d.context);
@@ -69,6 +80,7 @@ OverlayRenderer::OverlayRenderer(int frame_height) : impl_(std::make_unique<Impl
 OverlayRenderer::~OverlayRenderer() {
   Impl& d = *impl_;
   if (!d.context) return;
+  std::lock_guard turn(imgui_turn());
   {
     ContextSwitch use(d.context);
     if (d.backend) ImGui_ImplOpenGL3_Shutdown();

@@ -4,10 +4,10 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -15,6 +15,7 @@ extern "C" {
 
 #include "render/atomic_file.h"
 #include "render/ffmpeg_error.h"
+#include "render/yuv_frame.h"
 
 namespace pronk::render {
 
@@ -26,7 +27,6 @@ struct VideoWriter::Impl {
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  SwsContext* sws = nullptr;
   bool header_written = false, finished = false;
   int frames = 0;  // encoded (worker thread)
   int added = 0;   // handed to add_frame (caller's thread)
@@ -38,14 +38,15 @@ struct VideoWriter::Impl {
   std::thread worker;
   std::mutex mutex;
   std::condition_variable changed;
-  std::deque<Image> queue;      // waiting to be encoded
-  std::vector<Image> spare;     // encoded, their memory reused for the next frames
+  std::deque<YuvFrame> queue;      // waiting to be encoded
+  std::vector<YuvFrame> spare;     // encoded, their memory reused for the next frames
   bool closing = false;
   std::exception_ptr error;     // the worker's failure, rethrown to the caller
+  YuvFrame filling;             // the frame add_frame is filling (caller's thread)
 
   void run() {
     while (true) {
-      Image img;
+      YuvFrame img;
       {
         std::unique_lock lock(mutex);
         changed.wait(lock, [&] { return !queue.empty() || closing; });
@@ -78,19 +79,23 @@ struct VideoWriter::Impl {
     if (worker.joinable()) worker.join();
   }
 
-  void encode_image(const Image& image) {
+  void encode_image(const YuvFrame& image) {
     int rc = av_frame_make_writable(frame);
     if (rc < 0) throw RenderError("could not reuse the video frame: " + av_error_text(rc));
-    const std::uint8_t* src[1] = {image.rgb.data()};
-    const int stride[1] = {image.width * 3};
-    sws_scale(sws, src, stride, 0, image.height, frame->data, frame->linesize);
+    // The planes are already yuv420p; only the encoder's row padding differs.
+    const std::uint8_t* planes[3] = {image.y.data(), image.u.data(), image.v.data()};
+    for (int p = 0; p < 3; ++p) {
+      const int w = p == 0 ? image.width : image.width / 2, h = p == 0 ? image.height : image.height / 2;
+      for (int row = 0; row < h; ++row)
+        std::memcpy(frame->data[p] + static_cast<std::ptrdiff_t>(row) * frame->linesize[p],
+                    planes[p] + static_cast<std::size_t>(row) * w, static_cast<std::size_t>(w));
+    }
     frame->pts = frames++;
     encode(frame);
   }
 
   ~Impl() {
     stop_worker();
-    sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
@@ -146,7 +151,7 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
   d.codec->time_base = AVRational{1, settings.fps};
   d.codec->framerate = AVRational{settings.fps, 1};
   d.codec->gop_size = 2 * settings.fps;
-  // swscale's RGB to YUV uses BT.601 limited range; say so, so players convert back alike.
+  // The frames are BT.601 limited range (render/yuv_frame.h); say so, so players convert back alike.
   d.codec->colorspace = AVCOL_SPC_SMPTE170M;
   d.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   d.codec->color_trc = AVCOL_TRC_SMPTE170M;
@@ -181,9 +186,6 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
   d.frame->height = settings.height;
   rc = av_frame_get_buffer(d.frame, 0);
   if (rc < 0) throw RenderError("could not allocate a video frame: " + av_error_text(rc));
-  d.sws = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24, settings.width, settings.height,
-                         AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
-  if (!d.sws) throw RenderError("libswscale cannot convert RGB to yuv420p");
   d.worker = std::thread([&d] { d.run(); });
 }
 
@@ -192,24 +194,50 @@ VideoWriter::~VideoWriter() = default;
 int VideoWriter::frames_written() const { return impl_->added; }
 
 void VideoWriter::add_frame(const Image& image) {
-  Impl& d = *impl_;
+  check_size(image.width, image.height);
+  YuvFrame& slot = next_slot();
+  rgb_to_yuv420(image, slot);
+  queue_slot();
+}
+
+void VideoWriter::add_frame(const YuvFrame& frame) {
+  check_size(frame.width, frame.height);
+  YuvFrame& slot = next_slot();
+  slot.width = frame.width;
+  slot.height = frame.height;
+  slot.y.assign(frame.y.begin(), frame.y.end());
+  slot.u.assign(frame.u.begin(), frame.u.end());
+  slot.v.assign(frame.v.begin(), frame.v.end());
+  queue_slot();
+}
+
+void VideoWriter::check_size(int width, int height) const {
+  const Impl& d = *impl_;
   if (d.finished) throw RenderError("a frame was added to a finished video");
-  if (image.width != d.settings.width || image.height != d.settings.height)
-    throw RenderError("a frame of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+  if (width != d.settings.width || height != d.settings.height)
+    throw RenderError("a frame of " + std::to_string(width) + "x" + std::to_string(height) +
                       " was added to a video of " + std::to_string(d.settings.width) + "x" +
                       std::to_string(d.settings.height));
+}
+
+// Waits for room in the queue and returns memory for the frame (an encoded frame's).
+YuvFrame& VideoWriter::next_slot() {
+  Impl& d = *impl_;
   std::unique_lock lock(d.mutex);
   d.changed.wait(lock, [&] { return d.queue.size() < Impl::kQueueDepth || d.error; });
   if (d.error) std::rethrow_exception(d.error);
-  Image copy;
+  d.filling = YuvFrame();
   if (!d.spare.empty()) {
-    copy = std::move(d.spare.back());
+    d.filling = std::move(d.spare.back());
     d.spare.pop_back();
   }
-  copy.width = image.width;
-  copy.height = image.height;
-  copy.rgb.assign(image.rgb.begin(), image.rgb.end());
-  d.queue.push_back(std::move(copy));
+  return d.filling;
+}
+
+void VideoWriter::queue_slot() {
+  Impl& d = *impl_;
+  std::lock_guard lock(d.mutex);
+  d.queue.push_back(std::move(d.filling));
   ++d.added;
   d.changed.notify_all();
 }

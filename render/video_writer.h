@@ -1,6 +1,6 @@
 #pragma once
-// VideoWriter: an MP4 file of H.264 (libx264, yuv420p) through libavformat, libavcodec
-// and libswscale. The file is written under a temporary name next to the final path and
+// VideoWriter: an MP4 file of H.264 (libx264, yuv420p) through libavformat and
+// libavcodec; RGB frames are converted by render/yuv_frame.h. The file is written under a temporary name next to the final path and
 // renamed by finish(); a writer destroyed before finish() leaves no file behind.
 #include <filesystem>
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "render/image.h"
 #include "render/render_error.h"
+#include "render/yuv_frame.h"
 
 namespace pronk::render {
 
@@ -31,11 +32,16 @@ class VideoWriter {
   // Encodes one frame of the writer's size (on the writer's own thread: the frame is
   // copied, and an encoding error surfaces at a later add_frame or at finish).
   void add_frame(const Image& frame);
+  // The same for a frame already in yuv420p (converted on the drawing threads).
+  void add_frame(const YuvFrame& frame);
   // Flushes the encoder, writes the MP4 index and moves the file into place.
   void finish();
   int frames_written() const;  // frames added so far
 
  private:
+  void check_size(int width, int height) const;
+  YuvFrame& next_slot();
+  void queue_slot();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

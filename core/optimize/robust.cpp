@@ -102,6 +102,7 @@ double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetr
     mean = apex.empty() ? 0.0 : mean / static_cast<double>(apex.size());
     shortfall += std::max(0.0, s.nominal_apex_min_m - mean);
   }
+  if (s.nominal_flight_min > 0) shortfall += std::max(0.0, s.nominal_flight_min - first.flight_fraction);
   return s.feasibility_weight * shortfall;
 }
 

@@ -43,7 +43,10 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   double worst_weight = 0.5;
   double nominal_speed_fraction = 0;  // of the command speed the first roll-out must reach (0: no check)
   double nominal_apex_min_m = 0;      // mean body apex per stride it must reach [m] (0: no check)
-  double feasibility_weight = 1000;   // cost per m/s and per m short of those
+  // Share of time in flight (no foot over the 10 N contact threshold) it must keep, so that
+  // a flying trot stays one instead of buying robustness by walking (0: no check).
+  double nominal_flight_min = 0;
+  double feasibility_weight = 1000;   // cost per m/s, per m and per unit of flight share short of those
   // 1: every second roll-out (k odd) runs in the other engine (Bullet <-> MuJoCo), so that a
   // gait cannot lean on one engine's contact model (issue 11); 0: all in the setup's.
   double cross_engine = 0;
@@ -66,6 +69,7 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     f(std::string_view("worst_weight"), s.worst_weight, closed(0.0, 1.0));
     f(std::string_view("nominal_speed_fraction"), s.nominal_speed_fraction, closed(0.0, 1.0));
     f(std::string_view("nominal_apex_min_m"), s.nominal_apex_min_m, param::with_typical(closed(0.0, 2.0), 0.0, 0.5));
+    f(std::string_view("nominal_flight_min"), s.nominal_flight_min, param::with_typical(closed(0.0, 1.0), 0.0, 0.3));
     f(std::string_view("feasibility_weight"), s.feasibility_weight, param::with_typical(closed(0.0, 1e6), 0.0, 2000.0));
     f(std::string_view("cross_engine"), s.cross_engine, closed(0.0, 1.0));
   }

@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "../app/run_command.h"
@@ -41,11 +43,18 @@ class CliRender : public ::testing::Test {
 };
 
 TEST_F(CliRender, TwoSecondVideoDecodesToSixtyFramesAndRepeats) {
+  // The second run draws its frames on three threads (three OSMesa contexts taking frames
+  // in turn): the file must not change.
   const std::string args = "render --preset " + kPreset + " --seconds 2 --fps 30 --size 320x240 --quiet --out ";
-  auto r = run_pronk(args + path("a.mp4"));
+  auto r = run_pronk(args + path("a.mp4") + " --threads 1 --snapshot " + path("a.png") + " --snapshot-time 1");
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_pronk(args + path("b.mp4"));
+  r = run_pronk(args + path("b.mp4") + " --threads 3 --snapshot " + path("b.png") + " --snapshot-time 1");
   ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(read_png(path("a.png")) == read_png(path("b.png")));
+  std::ifstream fa(path("a.mp4"), std::ios::binary), fb(path("b.mp4"), std::ios::binary);
+  const std::string bytes_a((std::istreambuf_iterator<char>(fa)), {}), bytes_b((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_GT(bytes_a.size(), 1000u);
+  EXPECT_TRUE(bytes_a == bytes_b) << "the video depends on the number of drawing threads";
 
   VideoInfo info;
   const auto a = decode_video(path("a.mp4"), &info);
@@ -63,7 +72,7 @@ TEST_F(CliRender, TwoSecondVideoDecodesToSixtyFramesAndRepeats) {
   // The robot walks: the first and last frames are not the same picture.
   EXPECT_FALSE(a.front() == a.back());
   // Only the finished files are left: no temporary names.
-  EXPECT_EQ(files().size(), 2u);
+  EXPECT_EQ(files().size(), 4u);
 }
 
 TEST_F(CliRender, SnapshotAndContactSheetArePngsOfTheirSize) {
@@ -101,6 +110,7 @@ TEST_F(CliRender, BadArgumentsExitOneWithAMessageAndLeaveNothing) {
       {"output is a folder", "--preset " + kPreset + " --snapshot " + path("folder.png"), "folder"},
       {"negative seconds", "--preset " + kPreset + " --seconds -1" + out, "--seconds"},
       {"zero fps", "--preset " + kPreset + " --fps 0" + out, "--fps"},
+      {"negative threads", "--preset " + kPreset + " --threads -2" + out, "--threads"},
       {"bad camera", "--preset " + kPreset + " --camera 2,45" + out, "--camera"},
       {"nothing to write", "--preset " + kPreset, "nothing to write"},
   };

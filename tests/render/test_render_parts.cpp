@@ -1,6 +1,6 @@
 // The parts of pronk_render that need no GL context: camera views and their parsing,
-// the follow camera, contact sheets, PNG files, atomic output files, the scene batch, and the
-// video writer's refusals.
+// the follow camera, contact sheets, PNG files, atomic output files, the scene batch, the
+// video writer's refusals and its colours (RGB to yuv420p and back).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include "render/scene_batch.h"
 #include "render/scene_from_state.h"
 #include "render/video_writer.h"
+#include "render/yuv_frame.h"
 
 namespace pronk::render {
 namespace {
@@ -147,6 +148,110 @@ TEST(VideoWriter, UnfinishedVideoLeavesNoFile) {
   EXPECT_FALSE(fs::exists(p));
   for (const auto& e : fs::directory_iterator(p.parent_path()))
     EXPECT_EQ(e.path().filename().string().find("unfinished"), std::string::npos) << e.path();
+}
+
+// A picture with every kind of colour: red across, green down, blue in hard diagonal stripes.
+Image colourful(int w, int h) {
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = img.pixel(x, y);
+      p[0] = std::uint8_t((x * 255) / (w - 1));
+      p[1] = std::uint8_t((y * 255) / (h - 1));
+      p[2] = std::uint8_t(((x + y) % 16 < 8) ? 230 : 20);
+    }
+  return img;
+}
+
+TEST(YuvFrame, IsBt601LimitedRangeFromEitherBufferOrder) {
+  const Image img = colourful(64, 48);
+  YuvFrame yuv;
+  rgb_to_yuv420(img, yuv);
+  ASSERT_EQ(yuv.y.size(), 64u * 48u);
+  ASSERT_EQ(yuv.u.size(), 32u * 24u);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      const double luma = 16 + 219.0 * (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]) / 255.0;
+      ASSERT_NEAR(yuv.y[y * 64 + x], luma, 1.0) << x << "," << y;
+    }
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 32; ++x) {
+      double r = 0, g = 0, b = 0;
+      for (int k = 0; k < 4; ++k) {
+        const std::uint8_t* p = img.pixel(2 * x + k % 2, 2 * y + k / 2);
+        r += p[0] / 4.0;
+        g += p[1] / 4.0;
+        b += p[2] / 4.0;
+      }
+      ASSERT_NEAR(yuv.u[y * 32 + x], 128 + 224.0 * (-0.168736 * r - 0.331264 * g + 0.5 * b) / 255.0, 1.0);
+      ASSERT_NEAR(yuv.v[y * 32 + x], 128 + 224.0 * (0.5 * r - 0.418688 * g - 0.081312 * b) / 255.0, 1.0);
+    }
+  // OSMesa's buffer: RGBA with the bottom row first gives the same planes.
+  std::vector<std::uint8_t> rgba(64 * 48 * 4);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      std::copy_n(img.pixel(x, y), 3, &rgba[((47 - y) * 64 + x) * 4]);
+      rgba[((47 - y) * 64 + x) * 4 + 3] = 255;
+    }
+  YuvFrame from_rgba;
+  rgba_bottom_up_to_yuv420(rgba.data(), 64, 48, from_rgba);
+  EXPECT_EQ(from_rgba.y, yuv.y);
+  EXPECT_EQ(from_rgba.u, yuv.u);
+  EXPECT_EQ(from_rgba.v, yuv.v);
+  EXPECT_THROW(rgba_bottom_up_to_yuv420(rgba.data(), 63, 48, from_rgba), RenderError);
+  EXPECT_THROW(rgb_to_yuv420(Image(64, 47), from_rgba), RenderError);
+}
+
+// Lossless x264 (crf 0) leaves only the colour conversion: what libavcodec decodes (and
+// libswscale turns back into RGB) must be the picture that went in, to a few levels
+// where the chroma's 2x2 blocks straddle an edge.
+TEST(VideoWriter, ColoursSurviveTheRoundTrip) {
+  const fs::path p = scratch("colours.mp4");
+  const Image img = colourful(64, 48);
+  VideoSettings s;
+  s.width = 64;
+  s.height = 48;
+  s.crf = 0;
+  {
+    VideoWriter w(p, s);
+    for (int i = 0; i < 3; ++i) w.add_frame(img);
+    w.finish();
+  }
+  const auto frames = decode_video(p);
+  ASSERT_EQ(frames.size(), 3u);
+  // Away from the stripes' edges (whose 2x2 chroma blocks mix both sides) every pixel
+  // comes back within a few levels.
+  int checked = 0;
+  double sum = 0;
+  for (int y = 0; y < 48; y += 2)
+    for (int x = 0; x < 64; x += 2) {
+      const int phase = (x + y) % 16;
+      if (phase < 2 || (phase > 5 && phase < 10) || phase > 13) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int e = std::abs(int(frames[1].pixel(x, y)[c]) - int(img.pixel(x, y)[c]));
+        ASSERT_LE(e, 6) << x << "," << y << " channel " << c;
+        sum += e;
+      }
+      ++checked;
+    }
+  EXPECT_GT(checked, 200);
+  EXPECT_LT(sum / (3 * checked), 2.0);
+  // A flat colour has no edges: it comes back to within rounding.
+  Image flat(64, 48);
+  for (std::size_t i = 0; i < flat.rgb.size(); i += 3) {
+    flat.rgb[i] = 200;
+    flat.rgb[i + 1] = 90;
+    flat.rgb[i + 2] = 40;
+  }
+  {
+    VideoWriter w(p, s);
+    w.add_frame(flat);
+    w.finish();
+  }
+  const auto back = decode_video(p);
+  ASSERT_EQ(back.size(), 1u);
+  for (std::size_t i = 0; i < flat.rgb.size(); ++i) ASSERT_NEAR(back[0].rgb[i], flat.rgb[i], 3) << i;
 }
 
 TEST(SceneBatch, HoldsEveryVisualShapeOfTheRobotAndMarksCasters) {

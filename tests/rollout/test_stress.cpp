@@ -143,8 +143,8 @@ TEST(RobustSampling, SameScenariosForTheSameSeedAndGeneration) {
   EXPECT_DOUBLE_EQ(optimize::robust_cost({1.0, 2.0, 6.0}, 0.5), 3.0 + 0.5 * 3.0);
 }
 
-// The feasibility term: a gait that shuffles, walks backwards or crouches pays per m/s and
-// per metre short, a gait that walks as commanded pays nothing.
+// The feasibility term: a gait that shuffles, walks backwards, crouches or loses its flight
+// pays per m/s, metre and flight share short, a gait that runs as commanded pays nothing.
 TEST(RobustSampling, FeasibilityPenalisesShufflingAndCrouchingOnly) {
   optimize::ScenarioSampling s;
   rollout::RolloutMetrics walking;
@@ -174,6 +174,15 @@ TEST(RobustSampling, FeasibilityPenalisesShufflingAndCrouchingOnly) {
   rollout::RolloutMetrics in_place = shuffling;
   in_place.command_speed_mps = 0.0;
   EXPECT_EQ(optimize::feasibility_penalty(s, in_place), 0.0);
+
+  // A flying trot that lands its flight pays per unit of flight share it lost.
+  s.nominal_flight_min = 0.08;
+  rollout::RolloutMetrics flying = walking;
+  flying.flight_fraction = 0.11;
+  EXPECT_EQ(optimize::feasibility_penalty(s, flying), 0.0);
+  rollout::RolloutMetrics grounded = walking;
+  grounded.flight_fraction = 0.01;
+  EXPECT_NEAR(optimize::feasibility_penalty(s, grounded), 1000 * (0.08 - 0.01), 1e-9);
 }
 
 // The GUI's Stress button watches and stops the suite through RunControl.
