@@ -44,9 +44,10 @@ TEST_P(HandTunedPreset, Runs20SecondsAndMatchesItsGaitPattern) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, HandTunedPreset, ::testing::Values("static_walk", "walking_trot", "running_trot"));
+INSTANTIATE_TEST_SUITE_P(Presets, HandTunedPreset, ::testing::Values("static_walk", "walking_trot"));
 // The optimizer's results (docs/results.md) hold to the same standard.
-INSTANTIATE_TEST_SUITE_P(Optimized, HandTunedPreset, ::testing::Values("flying_trot", "pronk", "bound", "pace"));
+INSTANTIATE_TEST_SUITE_P(Optimized, HandTunedPreset,
+                         ::testing::Values("flying_trot", "pronk", "bound", "pace", "running_trot"));
 
 // The gallop, re-tuned under the real actuation (issue 10), keeps its touch-down lags to
 // 0.05 of a cycle, but its measured stance runs 0.04-0.12 longer than planned (RF 0.53
@@ -113,7 +114,12 @@ TEST(Presets, WalkingTrotTracksTheCommandedSpeed) {
 TEST(Presets, RunningTrotHasFlightPhases) {
   const auto m = run_preset("running_trot");
   ASSERT_FALSE(m.fell);
-  // Planned: two flight phases of (0.5 - 0.42) of a cycle each; measured well above zero.
-  EXPECT_GT(m.flight_fraction, 0.05);
+  // Planned: two flight phases of (0.5 - 0.43) of a cycle each; measured 10.8 % of the
+  // time (the hand-tuned start flew 8.9 %), kept by the robust refinement's flight term.
+  EXPECT_GT(m.flight_fraction, 0.09);
+  EXPECT_GT(m.flight_fraction_zero_force, 0.04);
   EXPECT_NEAR(m.steady_speed_mps, 0.25, 0.25 * 0.25);
+  EXPECT_LE(m.peak_torque_nm, 20.5);
+  EXPECT_LE(m.peak_joint_speed_radps, 10.0);
+  EXPECT_LE(m.peak_power_w, 180.0);
 }
