@@ -22,7 +22,8 @@ py::dict render(const py::handle& preset_or_path, const py::object& out, const p
                 const py::object& contact_sheet, double seconds, const std::string& size, int fps,
                 const std::string& camera, std::optional<double> snapshot_time, bool forces, bool trails,
                 bool overlay, bool shadows, bool standing, int msaa, int snapshot_msaa, int crf,
-                const std::string& x264, int sheet_frames, int sheet_columns, bool quiet, const std::string& robot) {
+                const std::string& x264, int sheet_frames, int sheet_columns, bool quiet, const std::string& robot,
+                int threads) {
   const PresetObject p = as_preset(preset_or_path);
   p.validate();
   app::RenderOptions o;
@@ -48,6 +49,7 @@ py::dict render(const py::handle& preset_or_path, const py::object& out, const p
   o.sheet_columns = sheet_columns;
   o.quiet = quiet;
   o.robot = robot;
+  o.threads = threads;
   preset::Preset loaded = p.preset;
   // A preset without a name is titled by its file's name, as the CLI titles it.
   if (loaded.name.empty()) loaded.name = std::filesystem::path(p.source).stem().string();
@@ -78,7 +80,7 @@ void register_render_command(py::module_& m) {
         py::arg("overlay") = true, py::arg("shadows") = true, py::arg("standing") = false, py::arg("msaa") = d.msaa,
         py::arg("snapshot_msaa") = d.snapshot_msaa, py::arg("crf") = d.crf, py::arg("x264") = d.x264_preset,
         py::arg("sheet_frames") = d.sheet_frames, py::arg("sheet_columns") = d.sheet_columns,
-        py::arg("quiet") = true, py::arg("robot") = "",
+        py::arg("quiet") = true, py::arg("robot") = "", py::arg("threads") = d.threads,
         "Headless video (out=F.mp4), snapshot (snapshot=F.png) and contact sheet (contact_sheet=F.png) through "
         "OSMesa, as `pronk render` with the same options and checks. Returns {frames, width, height, "
         "snapshot_frame, wall_s, simulation_s}.");

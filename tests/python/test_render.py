@@ -9,7 +9,8 @@ PRESET = str(PRESETS / "walking_trot.json")
 
 def test_the_snapshot_is_pronk_renders(pronk, tmp_path):
     ours, theirs = tmp_path / "py.png", tmp_path / "cli.png"
-    summary = pronk.render(PRESET, snapshot=ours, seconds=0.4, size="96x64", fps=10, snapshot_msaa=0)
+    # Two drawing threads here, the CLI's default (one per core) there: the same bytes.
+    summary = pronk.render(PRESET, snapshot=ours, seconds=0.4, size="96x64", fps=10, snapshot_msaa=0, threads=2)
     rc, _, err = run_cli("render", "--preset", PRESET, "--snapshot", theirs, "--seconds", 0.4, "--size", "96x64",
                          "--fps", 10, "--snapshot-msaa", 0, "--quiet")
     assert rc == 0, err
@@ -38,4 +39,7 @@ def test_errors_are_the_clis(pronk, tmp_path):
     with pytest.raises(pronk.Error) as raised:
         pronk.render(PRESET)
     assert str(raised.value) == cli_error("render", "--preset", PRESET)
+    with pytest.raises(pronk.Error) as raised:
+        pronk.render(PRESET, snapshot=out, threads=-1)
+    assert str(raised.value) == cli_error("render", "--preset", PRESET, "--snapshot", out, "--threads", -1)
     assert not out.exists()
