@@ -10,7 +10,7 @@ namespace {
 
 const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
 
-motion::MeasuredState motion_input(const model::RobotModel& model, const Measurement& m) {
+motion::MeasuredState motion_input(const Measurement& m, const std::array<model::LegFrames, 4>& frames) {
   motion::MeasuredState s;
   s.base_position = m.base_position;
   s.base_orientation = m.base_orientation;
@@ -18,7 +18,7 @@ motion::MeasuredState motion_input(const model::RobotModel& model, const Measure
   s.base_angular_velocity = m.base_angular_velocity;
   const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
   for (int leg = 0; leg < 4; ++leg) {
-    s.foot_position[leg] = m.base_position + R * model.foot_position(leg, m.q.segment<3>(3 * leg));
+    s.foot_position[leg] = m.base_position + R * frames[leg][3].translation();
     s.foot_contact[leg] = m.foot_contact[leg];
   }
   return s;
@@ -60,7 +60,10 @@ void Controller::set_params(const ControllerParams& params) {
 
 const JointCommand& Controller::update(double dt, const Measurement& m, const motion::Command& command) {
   const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
-  const motion::MotionPlan& plan = motion_.update(dt, motion_input(model_, m), command);
+  // The measured joints' forward kinematics, once per leg for everything below.
+  std::array<model::LegFrames, 4> frames;
+  for (int leg = 0; leg < 4; ++leg) frames[leg] = model_.leg_frames(leg, m.q.segment<3>(3 * leg));
+  const motion::MotionPlan& plan = motion_.update(dt, motion_input(m, frames), command);
   tick_.plan = plan;
 
   // Where each foot is and how fast it moves (world), from the measured joints.
@@ -70,13 +73,12 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
   const Eigen::Vector3d gravity_base = R.transpose() * kGravity;
   std::array<LegContactInput, 4> contact_in;
   for (int leg = 0; leg < 4; ++leg) {
-    const model::LegJoints q = m.q.segment<3>(3 * leg);
-    const Eigen::Vector3d p = R * model_.foot_position(leg, q);
-    J[leg] = model_.foot_jacobian(leg, q);
+    const Eigen::Vector3d p = R * frames[leg][3].translation();
+    J[leg] = model_.foot_jacobian(leg, frames[leg]);
     foot_world[leg] = m.base_position + p;
     foot_velocity[leg] = m.base_linear_velocity + m.base_angular_velocity.cross(p) +
                          R * (J[leg] * m.dq.segment<3>(3 * leg));
-    gravity_torque[leg] = model_.gravity_torques(leg, q, gravity_base);
+    gravity_torque[leg] = model_.gravity_torques(leg, frames[leg], gravity_base);
     const auto& lp = plan.legs[leg];
     const bool planned_stance = lp.state == gait::LegState::Stance;
     joined_[leg] = joined_[leg] || planned_stance;
@@ -90,7 +92,7 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
                      plan.body.angular_velocity};
   BodyMotion measured{m.base_position, m.base_orientation, m.base_linear_velocity, m.base_angular_velocity};
   const Eigen::Vector3d base_com = m.base_position + R * model_.base().com;
-  const Eigen::Vector3d com_offset = R * (model_.com(m.q) - model_.base().com);
+  const Eigen::Vector3d com_offset = R * (model_.com(frames) - model_.base().com);
   tick_.wrench = virtual_model(params_.vmc, desired, measured, model_.total_mass(), kGravity, com_offset);
 
   // Force distribution over the support legs.
@@ -122,7 +124,7 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
     const model::LegJoints q = m.q.segment<3>(3 * leg);
     if (slot[leg] >= 0) {
       tick_.foot_force[leg] = tick_.forces.forces[slot[leg]];
-      command_support_leg(model_, leg, q, R, tick_.foot_force[leg], gravity_torque[leg], c);
+      command_support_leg(leg, q, J[leg], R, tick_.foot_force[leg], gravity_torque[leg], c);
       continue;
     }
     tick_.foot_force[leg].setZero();

@@ -23,10 +23,9 @@ TorqueLimits support_torque_limits(const model::RobotModel& model, int leg, cons
   return t;
 }
 
-void command_support_leg(const model::RobotModel& model, int leg, const model::LegJoints& q,
+void command_support_leg(int leg, const model::LegJoints& q, const Eigen::Matrix3d& J,
                          const Eigen::Matrix3d& base_rotation, const Eigen::Vector3d& force_world,
                          const Eigen::Vector3d& gravity_torque, JointCommand& c) {
-  const Eigen::Matrix3d J = model.foot_jacobian(leg, q);
   // The ground pushes the foot with F; holding it statically takes tau = -J^T F.
   const Eigen::Vector3d tau = -J.transpose() * (base_rotation.transpose() * force_world) + gravity_torque;
   c.tau_ff.segment<3>(3 * leg) = tau;

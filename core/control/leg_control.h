@@ -51,8 +51,9 @@ struct LegControlParams : param::Visitable<LegControlParams> {
 TorqueLimits support_torque_limits(const model::RobotModel& model, int leg, const LegControlParams& params,
                                    const Eigen::Matrix3d& jacobian_world, const Eigen::Vector3d& gravity_torque);
 
-// Fills leg `leg` of `command` for a support leg applying ground reaction `force_world`.
-void command_support_leg(const model::RobotModel& model, int leg, const model::LegJoints& q,
+// Fills leg `leg` of `command` for a support leg applying ground reaction `force_world`;
+// J is the leg's foot Jacobian at q (RobotModel::foot_jacobian, base frame).
+void command_support_leg(int leg, const model::LegJoints& q, const Eigen::Matrix3d& J,
                          const Eigen::Matrix3d& base_rotation, const Eigen::Vector3d& force_world,
                          const Eigen::Vector3d& gravity_torque, JointCommand& command);
 

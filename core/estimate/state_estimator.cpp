@@ -16,7 +16,6 @@ using Vec3 = Eigen::Vector3d;
 constexpr int kBase = 15;                          // r, v, phi, b_f, b_w
 constexpr int kMeas = 3 * model::kNumLegs;         // one s_i per foot
 constexpr int R_ = 0, V_ = 3, PHI = 6, BF = 9, BW = 12, FEET = 15;
-using Mat15 = Eigen::Matrix<double, kBase, kBase>;
 using Mat12 = Eigen::Matrix<double, kMeas, kMeas>;
 using Mat27x12 = Eigen::Matrix<double, kErrorStateDim, kMeas>;
 
@@ -58,9 +57,9 @@ void StateEstimator::reset(const Eigen::Isometry3d& base_pose, const model::Join
   Covariance D = Covariance::Zero();
   D.topLeftCorner<kBase, kBase>() = d.head<kBase>().asDiagonal();
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    const model::LegJoints ql = q.segment<3>(3 * leg);
-    const Vec3 s = rolling_foot_point(leg, ql);
-    const Mat3 J = model_.foot_jacobian(leg, ql);
+    const auto frames = model_.leg_frames(leg, q.segment<3>(3 * leg));
+    const Vec3 s = rolling_foot_point(leg, frames);
+    const Mat3 J = model_.foot_jacobian(leg, frames);
     feet_[leg] = position_ + orientation_ * s;
     const int i = FEET + 3 * leg;
     T.block<3, 3>(i, R_).setIdentity();
@@ -103,34 +102,21 @@ void StateEstimator::predict(const ImuReading& imu, const std::array<bool, model
   //   dr'   = dr + dv dt + (dv' - dv) dt / 2
   // Feet: dp' = dp (identity), so F = blockdiag(F15, I12).
   const Mat3 A = orientation_ * skew(f) * dR.transpose();
-  Mat15 F = Mat15::Identity();
-  F.block<3, 3>(R_, V_) = dt * Mat3::Identity();
-  F.block<3, 3>(R_, PHI) = -0.5 * dt * dt * A;
-  F.block<3, 3>(R_, BF) = -0.5 * dt * dt * orientation_;
-  F.block<3, 3>(V_, PHI) = -dt * A;
-  F.block<3, 3>(V_, BF) = -dt * orientation_;
-  F.block<3, 3>(PHI, PHI) = dR.transpose();
-  F.block<3, 3>(PHI, BW) = -dt * Mat3::Identity();
+  propagate_covariance(A, dR, dt);
 
   // Discrete process noise. The accelerometer's white noise enters v and, integrated,
   // r (the dt^3/3 and dt^2/2 terms of the continuous-time integral); its rotation into
   // the world frame drops out because the noise is isotropic.
   const double qa = var(params_.accel_noise_mps2_sqrthz);
-  Mat15 Q = Mat15::Zero();
-  Q.block<3, 3>(R_, R_).diagonal().setConstant(qa * dt * dt * dt / 3.0);
-  Q.block<3, 3>(R_, V_).diagonal().setConstant(qa * dt * dt / 2.0);
-  Q.block<3, 3>(V_, R_).diagonal().setConstant(qa * dt * dt / 2.0);
-  Q.block<3, 3>(V_, V_).diagonal().setConstant(qa * dt);
-  Q.block<3, 3>(PHI, PHI).diagonal().setConstant(var(params_.gyro_noise_radps_sqrthz) * dt);
-  Q.block<3, 3>(BF, BF).diagonal().setConstant(var(params_.accel_bias_walk_mps3_sqrthz) * dt);
-  Q.block<3, 3>(BW, BW).diagonal().setConstant(var(params_.gyro_bias_walk_radps2_sqrthz) * dt);
-
-  // P' = F P F^T + Q with F = blockdiag(F15, I): only the base rows and columns change.
-  const Mat15 Pbb = P_.topLeftCorner<kBase, kBase>();
-  P_.topLeftCorner<kBase, kBase>() = F * Pbb * F.transpose() + Q;
-  const Eigen::Matrix<double, kBase, kMeas> Pbf = F * P_.topRightCorner<kBase, kMeas>();
-  P_.topRightCorner<kBase, kMeas>() = Pbf;
-  P_.bottomLeftCorner<kMeas, kBase>() = Pbf.transpose();
+  for (int k = 0; k < 3; ++k) {
+    P_(R_ + k, R_ + k) += qa * dt * dt * dt / 3.0;
+    P_(R_ + k, V_ + k) += qa * dt * dt / 2.0;
+    P_(V_ + k, R_ + k) += qa * dt * dt / 2.0;
+    P_(V_ + k, V_ + k) += qa * dt;
+    P_(PHI + k, PHI + k) += var(params_.gyro_noise_radps_sqrthz) * dt;
+    P_(BF + k, BF + k) += var(params_.accel_bias_walk_mps3_sqrthz) * dt;
+    P_(BW + k, BW + k) += var(params_.gyro_bias_walk_radps2_sqrthz) * dt;
+  }
   // Footholds: a random walk, small while the foot is on the ground, huge in swing so
   // that a swinging foot's state follows the kinematics and tells the base nothing.
   // A foot counts as planted over the step only if it was in contact at both ends: in
@@ -145,15 +131,32 @@ void StateEstimator::predict(const ImuReading& imu, const std::array<bool, model
   }
 }
 
-Vec3 StateEstimator::rolling_foot_point(int leg, const model::LegJoints& q) const {
+void StateEstimator::propagate_covariance(const Mat3& A, const Mat3& dR, double dt) {
+  // P' = F P F^T for the F above, done as its block rows on P and then its block columns
+  // on F P. F is the identity but for five 3x3 blocks, so this costs a sixth of the dense
+  // 15x15 products (and leaves the feet's own rows and columns alone, as F does).
+  const Mat3 r_phi = -0.5 * dt * dt * A, r_bf = -0.5 * dt * dt * orientation_;
+  const Mat3 v_phi = -dt * A, v_bf = -dt * orientation_;
+  const Mat3 phi_phi = dR.transpose();
+  // Rows: each new block row reads only rows not yet overwritten (r, then v, then phi).
+  P_.middleRows<3>(R_) += dt * P_.middleRows<3>(V_) + r_phi * P_.middleRows<3>(PHI) + r_bf * P_.middleRows<3>(BF);
+  P_.middleRows<3>(V_) += v_phi * P_.middleRows<3>(PHI) + v_bf * P_.middleRows<3>(BF);
+  P_.middleRows<3>(PHI) = (phi_phi * P_.middleRows<3>(PHI)).eval() - dt * P_.middleRows<3>(BW);
+  // Columns: the same combination from the right, (F P) F^T.
+  P_.middleCols<3>(R_) += dt * P_.middleCols<3>(V_) + P_.middleCols<3>(PHI) * r_phi.transpose() +
+                          P_.middleCols<3>(BF) * r_bf.transpose();
+  P_.middleCols<3>(V_) += P_.middleCols<3>(PHI) * v_phi.transpose() + P_.middleCols<3>(BF) * v_bf.transpose();
+  P_.middleCols<3>(PHI) = (P_.middleCols<3>(PHI) * phi_phi.transpose()).eval() - dt * P_.middleCols<3>(BW);
+}
+
+Vec3 StateEstimator::rolling_foot_point(int leg, const model::LegFrames& frames) const {
   // The foot is a sphere that rolls over the ground in stance: its centre travels r times
   // the shank's rotation (v_c = omega x r z = r (omega_y, -omega_x, 0)) while the contact
   // point stays. Taking the centre for a planted point made a rolling trot's estimate
   // lag its true speed by several cm/s. The point that stays put is the centre minus
   // r (phi_y, -phi_x, 0), phi the shank's tilt in the world (its frame's z axis is the
   // base's z at zero joint angles, so the tilt is well inside +-90 degrees).
-  if (params_.foot_rolls < 0.5) return model_.foot_position(leg, q);
-  const auto frames = model_.leg_frames(leg, q);
+  if (params_.foot_rolls < 0.5) return frames[3].translation();
   const Mat3 shank_world = orientation_ * frames[3].linear();
   const double phi_y = std::atan2(shank_world(0, 2), shank_world(2, 2));
   const double phi_x = std::atan2(-shank_world(1, 2), shank_world(2, 2));
@@ -171,12 +174,12 @@ void StateEstimator::correct(const model::JointVector& q) {
   std::array<Mat3, model::kNumLegs> s_cross;
   Mat12 Rn = Mat12::Zero();
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    const model::LegJoints ql = q.segment<3>(3 * leg);
-    const Vec3 measured = rolling_foot_point(leg, ql);
+    const auto frames = model_.leg_frames(leg, q.segment<3>(3 * leg));
+    const Vec3 measured = rolling_foot_point(leg, frames);
     const Vec3 predicted = Ct * (feet_[leg] - position_);
     y.segment<3>(3 * leg) = measured - predicted;
     s_cross[leg] = skew(predicted);
-    const Mat3 J = model_.foot_jacobian(leg, ql);
+    const Mat3 J = model_.foot_jacobian(leg, frames);
     Rn.block<3, 3>(3 * leg, 3 * leg) = var(params_.joint_angle_noise_rad) * J * J.transpose() +
                                        var(params_.foot_position_noise_m) * Mat3::Identity();
     // P H_i^T = -P_r C + P_phi [s]x^T + P_p C, and [s]x^T = -[s]x.
@@ -191,12 +194,25 @@ void StateEstimator::correct(const model::JointVector& q) {
                                 s_cross[leg] * PHt.middleRows<3>(PHI);
   }
   S = 0.5 * (S + S.transpose());
+  // With S = L L^T and W = L^-1 (P H^T)^T: K = W^T L^-1, dx = K y = W^T (L^-1 y), and
+  // P - K (P H^T)^T = P - W^T W, whose lower triangle is enough (P stays symmetric).
+  // The forward substitution is written out: Eigen's general triangular solver spends
+  // most of its time on blocking for matrices this small.
   const Eigen::LLT<Mat12> llt(S);
-  const Mat27x12 K = llt.solve(PHt.transpose()).transpose();
-  const Eigen::Matrix<double, kErrorStateDim, 1> dx = K * y;
-  // P - K S K^T = P - K (P H^T)^T, symmetrized against round-off.
-  P_.noalias() -= K * PHt.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  const Mat12& L = llt.matrixLLT();   // L in the lower triangle
+  Eigen::Matrix<double, kMeas, kErrorStateDim, Eigen::RowMajor> Wr = PHt.transpose();
+  for (int i = 0; i < kMeas; ++i) {
+    for (int k = 0; k < i; ++k) {
+      Wr.row(i) -= L(i, k) * Wr.row(k);
+      y[i] -= L(i, k) * y[k];
+    }
+    Wr.row(i) /= L(i, i);
+    y[i] /= L(i, i);
+  }
+  const Eigen::Matrix<double, kMeas, kErrorStateDim> W = Wr;   // column access below
+  const Eigen::Matrix<double, kErrorStateDim, 1> dx = W.transpose() * y;
+  for (int j = 0; j < kErrorStateDim; ++j)
+    for (int i = j; i < kErrorStateDim; ++i) P_(j, i) = P_(i, j) -= W.col(i).dot(W.col(j));
 
   // Inject the error into the nominal state.
   position_ += dx.segment<3>(R_);

@@ -8,8 +8,9 @@
 // (base to world), the four foot positions p_i (world), accelerometer bias b_f and gyro
 // bias b_w (body). The error state is 27-dimensional, ordered
 //   [dr 0..2, dv 3..5, dphi 6..8, db_f 9..11, db_w 12..14, dp_LF 15..17, ... dp_RH 24..26],
-// base and biases first so that the prediction's Jacobian is blockdiag(F15, I12) and the
-// covariance prediction costs a 15x15 product instead of a 27x27 one. The orientation
+// base and biases first so that the prediction's Jacobian is blockdiag(F15, I12); F15 is
+// the identity but for five 3x3 blocks, so the covariance prediction is done block by
+// block (propagate_covariance), not as dense products. The orientation
 // error is a rotation vector in the body frame: C = C^ Exp(dphi).
 //
 // Prediction: the IMU is the input (Sec. III-B); feet stay where they are with a random
@@ -71,8 +72,11 @@ class StateEstimator {
  private:
   void predict(const ImuReading& imu, const std::array<bool, model::kNumLegs>& contact, double dt);
   void correct(const model::JointVector& q);
+  // P <- F P F^T for the prediction's error dynamics (A = C' [f]x dR^T, dR = Exp(w dt)).
+  void propagate_covariance(const Eigen::Matrix3d& A, const Eigen::Matrix3d& dR, double dt);
   // Where the foot's ground contact stays while it rolls, relative to the base, base frame.
-  Eigen::Vector3d rolling_foot_point(int leg, const model::LegJoints& q) const;
+  // `frames` are the leg's, from RobotModel::leg_frames.
+  Eigen::Vector3d rolling_foot_point(int leg, const model::LegFrames& frames) const;
 
   const model::RobotModel& model_;
   EstimatorParams params_;

@@ -8,11 +8,24 @@
 namespace pronk::model {
 namespace {
 
-Eigen::Isometry3d joint_transform(const JointInfo& j, double q) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = j.origin;
-  t.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
-  return t;
+// Eigen's AngleAxis::toRotationMatrix, term for term (the same bits), written here so
+// that it inlines into leg_frames: the call cost a third of the forward kinematics.
+Mat3 axis_rotation(const Vec3& axis, double angle) {
+  const double s = std::sin(angle), c = std::cos(angle);
+  const Vec3 sin_axis = s * axis;
+  const Vec3 cos1_axis = (1.0 - c) * axis;
+  Mat3 r;
+  double t = cos1_axis.x() * axis.y();
+  r(0, 1) = t - sin_axis.z();
+  r(1, 0) = t + sin_axis.z();
+  t = cos1_axis.x() * axis.z();
+  r(0, 2) = t + sin_axis.y();
+  r(2, 0) = t - sin_axis.y();
+  t = cos1_axis.y() * axis.z();
+  r(1, 2) = t - sin_axis.x();
+  r(2, 1) = t + sin_axis.x();
+  r.diagonal() = (cos1_axis.cwiseProduct(axis)).array() + c;
+  return r;
 }
 
 }  // namespace
@@ -25,23 +38,36 @@ double RobotModel::total_mass() const {
 }
 
 Vec3 RobotModel::com(const JointVector& q) const {
+  std::array<LegFrames, kNumLegs> frames;
+  for (int leg = 0; leg < kNumLegs; ++leg) frames[leg] = leg_frames(leg, q.segment<3>(3 * leg));
+  return com(frames);
+}
+
+Vec3 RobotModel::com(const std::array<LegFrames, kNumLegs>& frames) const {
   Vec3 weighted = base_.mass_kg * base_.com;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    auto frames = leg_frames(leg, q.segment<3>(3 * leg));
+  for (int leg = 0; leg < kNumLegs; ++leg)
     for (int k = 0; k < kJointsPerLeg; ++k)
-      weighted += legs_[leg].links[k].mass_kg * (frames[k] * legs_[leg].links[k].com);
-  }
+      weighted += legs_[leg].links[k].mass_kg * (frames[leg][k] * legs_[leg].links[k].com);
   return weighted / total_mass();
 }
 
-std::array<Eigen::Isometry3d, 4> RobotModel::leg_frames(int leg, const LegJoints& q) const {
+LegFrames RobotModel::leg_frames(int leg, const LegJoints& q) const {
+  // Composed as rotation and translation, not as 4x4 transforms: this runs some 40 times
+  // per simulated millisecond (state readout, estimator, controller, metrics).
   const LegInfo& L = legs_[leg];
-  std::array<Eigen::Isometry3d, 4> f;
-  f[0] = joint_transform(L.joints[0], q[0]);
-  f[1] = f[0] * joint_transform(L.joints[1], q[1]);
-  f[2] = f[1] * joint_transform(L.joints[2], q[2]);
+  LegFrames f;
+  Mat3 R = Mat3::Identity();
+  Vec3 p = Vec3::Zero();
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const JointInfo& j = L.joints[k];
+    p = k == 0 ? j.origin : Vec3(R * j.origin + p);
+    R = k == 0 ? axis_rotation(j.axis, q[k]) : Mat3(R * axis_rotation(j.axis, q[k]));
+    f[k].linear() = R;
+    f[k].translation() = p;
+    f[k].makeAffine();
+  }
   f[3] = f[2];
-  f[3].translation() = f[2] * L.foot_in_shank;
+  f[3].translation() = R * L.foot_in_shank + p;
   return f;
 }
 
@@ -49,8 +75,9 @@ Vec3 RobotModel::foot_position(int leg, const LegJoints& q) const {
   return leg_frames(leg, q)[3].translation();
 }
 
-Mat3 RobotModel::foot_jacobian(int leg, const LegJoints& q) const {
-  auto f = leg_frames(leg, q);
+Mat3 RobotModel::foot_jacobian(int leg, const LegJoints& q) const { return foot_jacobian(leg, leg_frames(leg, q)); }
+
+Mat3 RobotModel::foot_jacobian(int leg, const LegFrames& f) const {
   const Vec3 foot = f[3].translation();
   Mat3 J;
   for (int k = 0; k < kJointsPerLeg; ++k) {
@@ -115,7 +142,10 @@ bool RobotModel::within_limits(int leg, const LegJoints& q) const {
 }
 
 LegJoints RobotModel::gravity_torques(int leg, const LegJoints& q, const Vec3& gravity_in_base) const {
-  auto f = leg_frames(leg, q);
+  return gravity_torques(leg, leg_frames(leg, q), gravity_in_base);
+}
+
+LegJoints RobotModel::gravity_torques(int leg, const LegFrames& f, const Vec3& gravity_in_base) const {
   LegJoints tau = LegJoints::Zero();
   for (int k = 0; k < kJointsPerLeg; ++k) {
     const Vec3 axis = f[k].linear() * legs_[leg].joints[k].axis;

@@ -32,6 +32,8 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using LegJoints = Eigen::Vector3d;              // HAA, HFE, KFE [rad]
 using JointVector = Eigen::Matrix<double, kNumJoints, 1>;
+// One leg's frames in the base frame (RobotModel::leg_frames): joints 0..2, then the foot.
+using LegFrames = std::array<Eigen::Isometry3d, 4>;
 
 // Thrown for a missing or malformed file or a robot that is not four 3-joint legs.
 struct ModelError : std::runtime_error {
@@ -128,14 +130,19 @@ class RobotModel {
   double total_mass() const;
   // Whole-robot CoM in the base frame for the given joint angles.
   Vec3 com(const JointVector& q) const;
+  // The same from the four legs' leg_frames().
+  Vec3 com(const std::array<LegFrames, kNumLegs>& frames) const;
 
   // Frames of one leg in the base frame: the three joint frames (index 0..2) and the
   // foot (index 3). Joint frame k already includes the rotation of joint k.
-  std::array<Eigen::Isometry3d, 4> leg_frames(int leg, const LegJoints& q) const;
+  LegFrames leg_frames(int leg, const LegJoints& q) const;
   // Foot centre in the base frame.
   Vec3 foot_position(int leg, const LegJoints& q) const;
   // d foot_position / d q (3x3, base frame).
   Mat3 foot_jacobian(int leg, const LegJoints& q) const;
+  // The same from frames leg_frames() already gave, for callers that need both: the
+  // forward kinematics run once per leg and tick instead of twice.
+  Mat3 foot_jacobian(int leg, const LegFrames& frames) const;
   // Analytic inverse kinematics for the foot centre (base frame), on the knee branch
   // of the leg (knee_sign). Unreachable targets are projected onto the reachable
   // sphere shell; `reachable` tells whether that was needed. Angles are not clamped to
@@ -145,6 +152,7 @@ class RobotModel {
   // Joint torques that hold the leg's own links against gravity (gravity given in the
   // base frame, e.g. R^T * (0,0,-9.81)): tau = -sum_links J_com^T m g.
   LegJoints gravity_torques(int leg, const LegJoints& q, const Vec3& gravity_in_base) const;
+  LegJoints gravity_torques(int leg, const LegFrames& frames, const Vec3& gravity_in_base) const;
   // Reach limits of the foot from the HFE joint [m]: |l1 - l2| .. l1 + l2.
   double max_reach(int leg) const;
   double min_reach(int leg) const;

@@ -110,7 +110,7 @@ void MetricsRecorder::record(const MetricsSample& x) {
     contact[leg] = foot_in_contact(s.feet[leg], contact_force);
     any_contact |= contact[leg];
   }
-  const double com_z = (s.base_pose * model_->com(s.q)).z();
+  const double com_z = s.com.z();
   const long stride = static_cast<long>(std::floor(t / cycle_s_));
   if (stride != stride_index_) {
     close_stride();

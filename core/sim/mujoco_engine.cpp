@@ -168,6 +168,7 @@ class MujocoEngine final : public Engine {
     }
     diverged_ = false;
     mj_forward(m_, d_);
+    kinematics_stale_ = false;
     bad_acc_ = d_->warning[mjWARN_BADQACC].number;
   }
 
@@ -181,9 +182,10 @@ class MujocoEngine final : public Engine {
     // MuJoCo answers an unstable step by resetting the simulation with a warning: for
     // pronk that is a diverged roll-out, not a robot back at its start.
     if (d_->warning[mjWARN_BADQACC].number != bad_acc_) diverged_ = true;
-    // The contacts read below are those of the step just taken; the kinematics are
-    // brought up to the new state for link_frame().
-    mj_kinematics(m_, d_);
+    // The contacts read below are those of the step just taken. The link frames (xpos,
+    // xmat) still describe the state before it; only link_frame() needs them, so they
+    // are brought up to date there, not here: that costs 11 % of a closed-loop roll-out.
+    kinematics_stale_ = true;
   }
 
   void read(RobotState& s) const override {
@@ -228,10 +230,15 @@ class MujocoEngine final : public Engine {
     std::copy(qvel.begin(), qvel.end(), d_->qvel);
     d_->time = time;
     mj_forward(m_, d_);
+    kinematics_stale_ = false;
     bad_acc_ = d_->warning[mjWARN_BADQACC].number;
   }
 
   Eigen::Isometry3d link_frame(int link) const override {
+    if (kinematics_stale_) {
+      mj_kinematics(m_, d_);
+      kinematics_stale_ = false;
+    }
     const int b = base_ + 1 + link;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = Vec3(d_->xpos[3 * b], d_->xpos[3 * b + 1], d_->xpos[3 * b + 2]);
@@ -274,6 +281,7 @@ class MujocoEngine final : public Engine {
   std::array<int, kNumJoints> qpos_{}, dof_{};
   bool diverged_ = false;
   int bad_acc_ = 0;
+  mutable bool kinematics_stale_ = false;   // xpos/xmat lag qpos after step()
 };
 
 }  // namespace

@@ -58,14 +58,17 @@ void World::read_state() {
   s.tau_commanded = tau_commanded_;
   s.clamped = clamped_;
   const Eigen::Matrix3d R = s.base_pose.linear();
+  std::array<model::LegFrames, kNumLegs> legs;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const model::LegJoints q = s.q.segment<3>(3 * leg);
-    const Vec3 p = model_.foot_position(leg, q);
+    const model::LegFrames& frames = legs[leg] = model_.leg_frames(leg, q);
+    const Vec3 p = frames[3].translation();
     FootState& f = s.feet[leg];
     f.position = s.base_pose * p;
     f.velocity = s.base_linear_velocity + s.base_angular_velocity.cross(R * p) +
-                 R * (model_.foot_jacobian(leg, q) * s.dq.segment<3>(3 * leg));
+                 R * (model_.foot_jacobian(leg, frames) * s.dq.segment<3>(3 * leg));
   }
+  s.com = s.base_pose * model_.com(legs);
 }
 
 void World::add_terrain_box(const TerrainBox& box) {

@@ -64,6 +64,7 @@ struct RobotState {
   JointVector tau_commanded = JointVector::Zero();  // before clamping [Nm]
   std::array<bool, kNumJoints> clamped{};     // the last step's torque was clamped
   std::array<FootState, kNumLegs> feet;
+  Vec3 com = Vec3::Zero();                    // whole-robot centre of mass, world [m]
   bool base_contact = false;                  // trunk touches the ground or terrain
   std::array<bool, kNumLegs> knee_contact{};  // a knee touches the ground or terrain
 };

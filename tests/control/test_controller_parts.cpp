@@ -94,9 +94,9 @@ TEST(LegControl, SupportLegTorquesHoldTheForceStatically) {
   const pronk::model::LegJoints q(0.05, 0.6, -1.2);
   const Vector3d F(10, -5, 70);
   JointCommand c;
-  command_support_leg(model, 0, q, Eigen::Matrix3d::Identity(), F, Vector3d::Zero(), c);
   // Virtual work: the torques balance F at the foot, tau = -J^T F.
   const Eigen::Matrix3d J = model.foot_jacobian(0, q);
+  command_support_leg(0, q, J, Eigen::Matrix3d::Identity(), F, Vector3d::Zero(), c);
   EXPECT_TRUE(c.tau_ff.segment<3>(0).isApprox(-J.transpose() * F, 1e-12));
   EXPECT_TRUE(c.kp.isZero());
   // Body weight bends the front knee (negative KFE) further: supporting it takes a

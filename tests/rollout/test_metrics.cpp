@@ -59,6 +59,7 @@ rollout::RolloutMetrics play(const rollout::Setup& setup, const std::array<doubl
     s.base_pose.translation() = Eigen::Vector3d(kSpeed * t, 0.0, z);
     s.base_orientation = Eigen::Quaterniond::Identity();
     s.base_linear_velocity = Eigen::Vector3d(kSpeed, 0.0, 0.0);
+    s.com = s.base_pose * starleth().com(s.q);   // as World::read_state fills it
     for (int leg = 0; leg < 4; ++leg) {
       const double leg_phase = std::fmod(phase - touchdown_phase[leg] + 1.0, 1.0);
       auto& f = s.feet[leg];
