@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+
 #include "estimator_run.h"
 
 using namespace pronk;
@@ -190,4 +193,27 @@ TEST(StateEstimator, SameSeedSameEstimate) {
   const RunErrors b = run_estimator(starleth(), trotting(), realistic(2.0, 9));
   EXPECT_EQ(a.final_position_error, b.final_position_error);
   EXPECT_EQ(a.final_rotation_error, b.final_rotation_error);
+}
+
+TEST(StateEstimator, CovarianceStaysSymmetricAndPositiveDefinite) {
+  // The prediction is done block by block and the update keeps only the lower triangle
+  // (state_estimator.cpp): over a noisy 20 s trot the covariance must stay exactly
+  // symmetric and positive definite, and bounded after each update.
+  RunOptions o = realistic(20.0, 3);
+  double worst_asymmetry = 0.0, max_variance = 0.0;
+  Covariance P_end = Covariance::Zero();
+  o.observe = [&](double, const StateEstimator& est, const Sample&) {
+    const Covariance& P = est.covariance();
+    worst_asymmetry = std::max(worst_asymmetry, (P - P.transpose()).cwiseAbs().maxCoeff());
+    max_variance = std::max(max_variance, P.diagonal().maxCoeff());
+    P_end = P;
+  };
+  const RunErrors e = run_estimator(starleth(), trotting(), o);
+  const double min_eigenvalue = Eigen::SelfAdjointEigenSolver<Covariance>(P_end).eigenvalues().minCoeff();
+  std::printf("[covariance] asymmetry %.3g, min eigenvalue %.3g, max variance %.3g\n", worst_asymmetry,
+              min_eigenvalue, max_variance);
+  EXPECT_EQ(worst_asymmetry, 0.0);
+  EXPECT_GT(min_eigenvalue, 0.0);
+  EXPECT_LT(max_variance, 1.0);              // m^2, rad^2: nothing runs away in 20 s
+  EXPECT_LT(e.body_velocity_rms_mps, 0.02);  // and the filter still tracks
 }
