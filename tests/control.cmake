@@ -13,3 +13,5 @@ pronk_add_test(test_force_distribution_ipopt
                LIBS pronk_control pronk_model)
 # Virtual model, contact state machine, leg control (fast).
 pronk_add_test(test_controller_parts UNIT SOURCES control/test_controller_parts.cpp LIBS pronk_control pronk_model)
+# The slippery-ground memory of the whole controller (fast).
+pronk_add_test(test_slippery_ground UNIT SOURCES control/test_slippery_ground.cpp LIBS pronk_control pronk_model)

@@ -50,6 +50,7 @@ void Controller::reset() {
   motion_.reset();
   contact_.reset();
   joined_.fill(false);
+  slippery_left_s_ = 0.0;
   tick_ = {};
 }
 
@@ -86,6 +87,9 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
                        foot_velocity[leg].head<2>().norm()};
   }
   tick_.contact = contact_.update(contact_in);
+  slippery_left_s_ = std::max(0.0, slippery_left_s_ - dt);
+  for (const auto& leg : tick_.contact)
+    if (leg.role == LegRole::Slipping) slippery_left_s_ = params_.force.slippery_memory_s;
 
   // Virtual model: the body wrench that tracks the planned body motion.
   BodyMotion desired{plan.body.position, plan.body.orientation, plan.body.linear_velocity,
@@ -109,8 +113,10 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
     if (role != LegRole::Support && role != LegRole::Slipping) continue;
     StanceFoot foot;
     foot.r = foot_world[leg] - base_com;
-    foot.mu = role == LegRole::Slipping ? std::min(fp.friction_coefficient, fp.slip_friction_coefficient)
-                                        : fp.friction_coefficient;
+    const double ground_mu = slippery_left_s_ > 0.0
+                                 ? std::min(fp.friction_coefficient, fp.slippery_friction_coefficient)
+                                 : fp.friction_coefficient;
+    foot.mu = role == LegRole::Slipping ? std::min(ground_mu, fp.slip_friction_coefficient) : ground_mu;
     foot.f_min = fp.min_normal_force_n;
     if (fp.use_torque_limits >= 0.5)
       foot.torque_limits = support_torque_limits(model_, leg, params_.legs, R * J[leg], gravity_torque[leg]);

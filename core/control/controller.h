@@ -71,6 +71,7 @@ class Controller {
   // until then stays a support leg, so a leg that the schedule has mid-swing at t = 0
   // does not leave the body unsupported (the bound's hind pair would).
   std::array<bool, 4> joined_{};
+  double slippery_left_s_ = 0.0;   // time the feet still plan with the slippery cone
   std::shared_ptr<const ForceDistributionSolver> solver_;
   ControlTick tick_;
 };

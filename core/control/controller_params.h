@@ -28,6 +28,12 @@ struct ForceDistributionParams : param::Visitable<ForceDistributionParams> {
   // may push almost only along the normal, so the foot grips again instead of being
   // dropped from the support (which left the body on fewer legs).
   double slip_friction_coefficient = 0.1;
+  // Slippery ground: once any foot slips, every foot plans with at most this mu for
+  // slippery_memory_s (0: off). A slip says the ground here is slippery, and the feet that
+  // land next land on the same ground (a plank across the path): planning them with the
+  // full cone asks it for the force that made the first foot slip.
+  double slippery_friction_coefficient = 0.3;
+  double slippery_memory_s = 0.0;
   double min_normal_force_n = 2.0;     // F_min
   double use_torque_limits = 1.0;      // 1: the (2014) joint torque constraints are on
   bool operator==(const ForceDistributionParams&) const = default;
@@ -47,6 +53,9 @@ struct ForceDistributionParams : param::Visitable<ForceDistributionParams> {
     f(std::string_view("friction_coefficient"), s.friction_coefficient, param::with_typical(param::closed(0.0, 2.0), 0.3, 1.0));
     f(std::string_view("slip_friction_coefficient"), s.slip_friction_coefficient,
       param::with_typical(param::closed(0.0, 2.0), 0.0, 0.4));
+    f(std::string_view("slippery_friction_coefficient"), s.slippery_friction_coefficient,
+      param::with_typical(param::closed(0.0, 2.0), 0.1, 0.6));
+    f(std::string_view("slippery_memory_s"), s.slippery_memory_s, param::with_typical(param::closed(0.0, 10.0), 0.0, 2.0));
     f(std::string_view("min_normal_force_n"), s.min_normal_force_n, param::with_typical(param::closed(0.0, 100.0), 0.0, 20.0));
     f(std::string_view("use_torque_limits"), s.use_torque_limits, param::closed(0.0, 1.0));
   }

@@ -84,6 +84,35 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                            return name;
                          });
 
+// The bound scores 1.0 in Bullet since its slippery-ground memory (session 8); in MuJoCo
+// it still falls on the 5 cm step down (docs/results.md).
+INSTANTIATE_TEST_SUITE_P(ShippedBulletOnly, FullyRobustPreset,
+                         ::testing::Combine(::testing::Values("bound"), ::testing::Values("bullet")),
+                         [](const auto& info) { return std::string(std::get<0>(info.param)) + "_bullet"; });
+
+// The suite's plank sits at one place; a gait that survives it only there is lucky, not
+// robust. Ten placements (the plank moves with --seconds, docs/results.md): the walking
+// trot and the bound must cross it at nine or more.
+class PlankAtManyPlacements : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
+  int survived = 0;
+  std::string fell;
+  for (double seconds = 8.0; seconds < 12.9; seconds += 0.5) {
+    const auto r = run_pronk("stress --json --threads 1 --only slippery_plank --seconds " + std::to_string(seconds) +
+                             " --preset " + preset(GetParam()));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto s = nlohmann::json::parse(r.out)["scenarios"][0];
+    if (s["survived"].get<bool>())
+      ++survived;
+    else
+      fell += " " + std::to_string(seconds) + " s (" + s["fall_reason"].get<std::string>() + ")";
+  }
+  EXPECT_GE(survived, 9) << GetParam() << " fell at" << fell;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements, ::testing::Values("walking_trot", "bound"));
+
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.
   auto r = run_pronk(std::string("stress --json --seconds 2 --robot ") + PRONK_SOURCE_DIR + "/assets/a1 --preset " +
