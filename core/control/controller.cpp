@@ -86,10 +86,14 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
     contact_in[leg] = {planned_stance || !joined_[leg], lp.phase, m.foot_contact[leg],
                        foot_velocity[leg].head<2>().norm()};
   }
+  const std::array<LegContactState, 4> previous = tick_.contact;
   tick_.contact = contact_.update(contact_in);
+  // A slip counts for the ground once it lasts two ticks: a landing foot still moving for
+  // the tick of its touch-down is no evidence of slippery ground.
   slippery_left_s_ = std::max(0.0, slippery_left_s_ - dt);
-  for (const auto& leg : tick_.contact)
-    if (leg.role == LegRole::Slipping) slippery_left_s_ = params_.force.slippery_memory_s;
+  for (int leg = 0; leg < 4; ++leg)
+    if (tick_.contact[leg].role == LegRole::Slipping && previous[leg].role == LegRole::Slipping)
+      slippery_left_s_ = params_.force.slippery_memory_s;
 
   // Virtual model: the body wrench that tracks the planned body motion.
   BodyMotion desired{plan.body.position, plan.body.orientation, plan.body.linear_velocity,

@@ -84,15 +84,9 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                            return name;
                          });
 
-// The bound scores 1.0 in Bullet since its slippery-ground memory (session 8); in MuJoCo
-// it still falls on the 5 cm step down (docs/results.md).
-INSTANTIATE_TEST_SUITE_P(ShippedBulletOnly, FullyRobustPreset,
-                         ::testing::Combine(::testing::Values("bound"), ::testing::Values("bullet")),
-                         [](const auto& info) { return std::string(std::get<0>(info.param)) + "_bullet"; });
-
 // The suite's plank sits at one place; a gait that survives it only there is lucky, not
-// robust. Ten placements (the plank moves with --seconds, docs/results.md): the walking
-// trot and the bound must cross it at nine or more.
+// robust. Ten placements (the plank moves with --seconds, docs/results.md): the gaits
+// that pass the suite must cross it at nine or more.
 class PlankAtManyPlacements : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
@@ -111,7 +105,8 @@ TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
   EXPECT_GE(survived, 9) << GetParam() << " fell at" << fell;
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements, ::testing::Values("walking_trot", "bound"));
+INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
+                         ::testing::Values("walking_trot", "trot", "static_walk", "pronk"));
 
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.

@@ -66,12 +66,17 @@ TEST(SlipperyGround, OneSlipNarrowsEveryFootsConeForTheMemoryThenNoLonger) {
     const double slippery_bound = 0.3;   // the pyramid (mu / sqrt 2 per axis) at its corner
     ASSERT_GT(max_friction_ratio(c), 0.3) << "the test needs a push beyond the slippery cone";
 
-    // LF's foot slides forward at 0.5 m/s for one tick: the state machine calls it slipping.
+    // LF's foot slides forward at 0.5 m/s: the state machine calls it slipping. One tick of
+    // it (a landing foot still moving) is not yet slippery ground; two ticks are.
     Measurement slip = m;
     const Eigen::Matrix3d J = starleth().foot_jacobian(0, m.q.segment<3>(0));
     slip.dq.segment<3>(0) = J.inverse() * Vector3d(0.5, 0, 0);
     c.update(dt, slip, kCommand);
     ASSERT_EQ(c.last().contact[0].role, LegRole::Slipping);
+    c.update(dt, m, kCommand);
+    EXPECT_GT(max_friction_ratio(c), 0.3) << "a one-tick slip already narrowed the cones";
+    c.update(dt, slip, kCommand);
+    c.update(dt, slip, kCommand);
 
     // The next ticks: no foot slips any more.
     c.update(dt, m, kCommand);
