@@ -6,30 +6,6 @@
 #include "model/robot_model.h"
 
 namespace pronk::model {
-namespace {
-
-// Eigen's AngleAxis::toRotationMatrix, term for term (the same bits), written here so
-// that it inlines into leg_frames: the call cost a third of the forward kinematics.
-Mat3 axis_rotation(const Vec3& axis, double angle) {
-  const double s = std::sin(angle), c = std::cos(angle);
-  const Vec3 sin_axis = s * axis;
-  const Vec3 cos1_axis = (1.0 - c) * axis;
-  Mat3 r;
-  double t = cos1_axis.x() * axis.y();
-  r(0, 1) = t - sin_axis.z();
-  r(1, 0) = t + sin_axis.z();
-  t = cos1_axis.x() * axis.z();
-  r(0, 2) = t + sin_axis.y();
-  r(2, 0) = t - sin_axis.y();
-  t = cos1_axis.y() * axis.z();
-  r(1, 2) = t - sin_axis.x();
-  r(2, 1) = t + sin_axis.x();
-  r.diagonal() = (cos1_axis.cwiseProduct(axis)).array() + c;
-  return r;
-}
-
-}  // namespace
-
 double RobotModel::total_mass() const {
   double m = base_.mass_kg;
   for (const auto& leg : legs_)
@@ -52,16 +28,16 @@ Vec3 RobotModel::com(const std::array<LegFrames, kNumLegs>& frames) const {
 }
 
 LegFrames RobotModel::leg_frames(int leg, const LegJoints& q) const {
-  // Composed as rotation and translation, not as 4x4 transforms: this runs some 40 times
-  // per simulated millisecond (state readout, estimator, controller, metrics).
+  // Composed as rotation and translation, not as 4x4 transforms (callers that need
+  // several quantities of a leg pass these frames on instead of recomputing them).
   const LegInfo& L = legs_[leg];
   LegFrames f;
   Mat3 R = Mat3::Identity();
   Vec3 p = Vec3::Zero();
   for (int k = 0; k < kJointsPerLeg; ++k) {
     const JointInfo& j = L.joints[k];
-    p = k == 0 ? j.origin : Vec3(R * j.origin + p);
-    R = k == 0 ? axis_rotation(j.axis, q[k]) : Mat3(R * axis_rotation(j.axis, q[k]));
+    p += R * j.origin;
+    R = R * Eigen::AngleAxisd(q[k], j.axis).toRotationMatrix();
     f[k].linear() = R;
     f[k].translation() = p;
     f[k].makeAffine();

@@ -48,8 +48,9 @@ control::JointCommand settle_command(const model::RobotModel& model, const model
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
     const model::LegJoints q = m.q.segment<3>(3 * leg);
     const double share = 0.5 * (gait::is_fore(leg) ? fore_share : 1.0 - fore_share);
-    control::command_support_leg(leg, q, model.foot_jacobian(leg, q), R, Eigen::Vector3d(0, 0, share * weight),
-                                 model.gravity_torques(leg, q, gravity_base), c);
+    const model::LegFrames frames = model.leg_frames(leg, q);
+    control::command_support_leg(leg, q, model.foot_jacobian(leg, frames), R, Eigen::Vector3d(0, 0, share * weight),
+                                 model.gravity_torques(leg, frames, gravity_base), c);
     c.q_des.segment<3>(3 * leg) = stand.segment<3>(3 * leg);
     c.kp.segment<3>(3 * leg) = legs.kp();
     c.kd.segment<3>(3 * leg) = legs.kd();
