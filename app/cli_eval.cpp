@@ -5,10 +5,12 @@
 // eq. (3) and the real-time factor.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "command/eval.h"
 #include "command/engine.h"
@@ -31,7 +33,56 @@ struct EvalOptions {
   std::string trace;
   std::string robot;
   std::string engine;
+  std::vector<std::string> then;   // "PRESET@SECONDS"
+  double blend_strides = 2.0;
 };
+
+// "--then PRESET@SECONDS": the preset file and the gait time of the change. Throws
+// CommandError for a malformed value or a preset that does not load.
+rollout::GaitChange parse_then(const std::string& arg, const preset::Preset& first, double strides) {
+  const auto at = arg.rfind('@');
+  if (at == std::string::npos || at == 0 || at + 1 == arg.size())
+    throw command::CommandError("--then " + arg + ": expected PRESET@SECONDS (presets/bound.json@6)");
+  const std::string path = arg.substr(0, at), time = arg.substr(at + 1);
+  double t = 0.0;
+  try {
+    std::size_t used = 0;
+    t = std::stod(time, &used);
+    if (used != time.size()) throw std::invalid_argument(time);
+  } catch (const std::exception&) {
+    throw command::CommandError("--then " + arg + ": '" + time + "' is not a number of seconds");
+  }
+  preset::Preset target;
+  try {
+    target = preset::load(path);
+  } catch (const preset::PresetError& e) {
+    throw command::CommandError(std::string("--then: ") + e.what());
+  }
+  if (target.robot != first.robot)
+    throw command::CommandError("--then " + arg + ": that preset is for robot '" +
+                                (target.robot.empty() ? "starleth" : target.robot) + "', the first for '" +
+                                (first.robot.empty() ? "starleth" : first.robot) + "'");
+  const std::string name = target.name.empty() ? std::filesystem::path(path).stem().string() : target.name;
+  return command::gait_change_to(target, name, t, strides);
+}
+
+void print_transitions(const std::vector<rollout::TransitionReport>& transitions) {
+  for (const auto& t : transitions) {
+    std::printf("\ntransition to %s at %.2f s, blended over %g strides; planned lags FL %.3f PL %.3f HL %.3f\n",
+                t.to.c_str(), t.at_s, t.strides, t.planned[0], t.planned[1], t.planned[2]);
+    if (t.settled_stride > 0)
+      std::printf("           on the diagram (within %.2f cycle) from stride %d on\n", rollout::kLagTolerance,
+                  t.settled_stride);
+    else
+      std::printf("           the lags did not settle within %.2f cycle of the diagram\n", rollout::kLagTolerance);
+    std::printf("%8s %9s %8s %8s %8s %8s\n", "stride", "start [s]", "FL", "PL", "HL", "error");
+    for (std::size_t k = 0; k < t.strides_after.size() && k < 8; ++k) {
+      const auto& s = t.strides_after[k];
+      std::printf("%8zu %9.2f %8.3f %8.3f %8.3f %8.3f\n", k + 1, s.start_s, s.lags[0], s.lags[1], s.lags[2],
+                  s.worst_error);
+    }
+  }
+}
 
 void print_text(const std::string& source, const model::RobotModel& robot, const preset::Preset& p, const rollout::RolloutMetrics& m,
                 const optimize::CostBreakdown& cost, const std::vector<std::string>& limits) {
@@ -125,10 +176,11 @@ int run_eval(const EvalOptions& opt) {
     std::fprintf(stderr, "pronk eval: %s\n", e.what());
     return 1;
   }
-  command::EvalRequest request{opt.seconds, opt.noise, {}};
+  command::EvalRequest request{opt.seconds, opt.noise, {}, {}};
   std::optional<model::RobotModel> loaded;
   const bool both = opt.engine == "both";
   try {
+    for (const auto& arg : opt.then) request.changes.push_back(parse_then(arg, p, opt.blend_strides));
     command::check_eval_request(request);
     loaded = command::load_robot_for(opt.robot, p, opt.preset);
     command::apply_engine(both ? "mujoco" : opt.engine, p);   // both: MuJoCo must be built in
@@ -176,7 +228,10 @@ int run_eval(const EvalOptions& opt) {
   if (opt.json)
     std::cout << command::eval_json(ev).dump(2) << "\n";
   else
+  {
     print_text(opt.preset, robot, p, ev.metrics, ev.cost, ev.limits);
+    print_transitions(ev.transitions);
+  }
   return 0;
 }
 
@@ -191,6 +246,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--noise", opt->noise, "Add robot-like sensor noise (0.01 rad, 0.05 rad/s, 1 cm)");
   add_robot_option(cmd, opt->robot);
   add_engine_option(cmd, opt->engine);
+  cmd->add_option("--then", opt->then,
+                  "Change the gait while running: PRESET@SECONDS (gait time), repeatable, in time order")
+      ->take_all();
+  cmd->add_option("--blend", opt->blend_strides, "Strides over which each --then change blends (default 2; 0: at once)");
   cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_eval(*opt)); });
 }

@@ -7,3 +7,4 @@ pronk_add_test(test_stress TSAN SOURCES rollout/test_stress.cpp LIBS pronk_rollo
                TSAN_FILTER "StressSuite.*")
 pronk_add_test(test_metrics UNIT SOURCES rollout/test_metrics.cpp LIBS pronk_rollout)
 pronk_add_test(test_trace SOURCES rollout/test_trace.cpp LIBS pronk_rollout pronk_preset pronk_io)
+pronk_add_test(test_transition_report UNIT SOURCES rollout/test_transition_report.cpp LIBS pronk_rollout)

@@ -121,14 +121,15 @@ std::optional<DragTarget> GaitEditor::hit(const gait::ApsParams& aps, float x, f
 }
 
 bool GaitEditor::draw(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip,
-                      float height) {
+                      float height, const gait::ApsParams* running, double progress) {
   const float fs = ImGui::GetFontSize();
   const float avail = ImGui::GetContentRegionAvail().x;
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   const float fields_width = std::clamp(0.36f * avail, 15.0f * fs, 22.0f * fs);
   bool changed = false;
   ImGui::BeginGroup();
-  changed |= draw_diagram(aps, now, strip, std::max(avail - fields_width - spacing, 10.0f * fs), height);
+  changed |= draw_diagram(aps, now, strip, std::max(avail - fields_width - spacing, 10.0f * fs), height, running,
+                          progress);
   ImGui::EndGroup();
   ImGui::SameLine();
   ImGui::BeginChild("##gait_fields", ImVec2(fields_width, height), false);
@@ -138,7 +139,7 @@ bool GaitEditor::draw(gait::ApsParams& aps, const gait::GaitState& now, const ga
 }
 
 bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip,
-                              float width, float height) {
+                              float width, float height, const gait::ApsParams* running, double progress) {
   bool changed = false;
   const float fs = ImGui::GetFontSize();
   const float diagram_height = std::max(height, 8.0f * fs);
@@ -199,8 +200,10 @@ bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, 
   // Title: the live class and flight fraction.
   const gait::GaitFigures figures = gait::gait_figures(aps);
   char title[160];
-  std::snprintf(title, sizeof title, "%s   flight %.1f %%%s", std::string(gait::class_label(gait::classify(aps))).c_str(),
-                100.0 * figures.flight_fraction, aps.steady() ? "" : "   (D_h != D_f)");
+  char blending[64] = "";
+  if (running) std::snprintf(blending, sizeof blending, "   blending in: %.0f %%", 100.0 * progress);
+  std::snprintf(title, sizeof title, "%s   flight %.1f %%%s%s", std::string(gait::class_label(gait::classify(aps))).c_str(),
+                100.0 * figures.flight_fraction, aps.steady() ? "" : "   (D_h != D_f)", blending);
   draw->AddText(ImVec2(l.label_x, p0.y + 0.25f * fs), IM_COL32(240, 242, 246, 255), title);
   const char* hint = "drag bars: touch-down | ends: duty | right: cycle | Shift: no snap";
   const float hint_w = ImGui::CalcTextSize(hint).x;
@@ -232,6 +235,13 @@ bool GaitEditor::draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, 
     const bool active = hover && hover->leg == leg &&
                         (hover->part == DragPart::Body || hover->part == DragPart::Start || hover->part == DragPart::End);
     fill_span(draw, l, start, duty, py0, py1, leg_color(leg, 1.0f, active ? 1.25f : 1.0f), 2.0f);
+    if (running) {
+      // Where this leg's stance is in the pattern the robot runs now, on the same axis
+      // (LF's touch-down at the origin): a light band over the upper half of the bar.
+      const double run_duty = gait::is_fore(leg) ? running->duty_fore : running->duty_hind;
+      fill_span(draw, l, touchdown_position(*running, leg) + ro, run_duty, py0, py0 + 0.45f * (py1 - py0),
+                IM_COL32(255, 255, 255, 110));
+    }
     // Grips at both ends: where to grab for the duty factor.
     const float grip = std::max(2.0f, 0.18f * fs);
     const float xs = l.column(gait::wrap01(start)), xe = l.column(gait::wrap01(start + duty));
@@ -328,6 +338,16 @@ bool GaitEditor::draw_fields(gait::ApsParams& aps) {
     ImGui::SameLine();
     if (ImGui::SmallButton("LF at 0")) origin_ = 0.0;
   }
+  // Gait transitions: a changed pattern reaches the robot over this many strides.
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("blend").x - style.ItemInnerSpacing.x,
+                                   3.0f * fs));
+  const double bmin = 0.0, bmax = 8.0;
+  ImGui::DragScalar("blend", ImGuiDataType_Double, &blend_strides_, 0.05f, &bmin, &bmax,
+                    blend_strides_ == 0.0 ? "at once" : "%.1f strides", ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("a new pattern, a diagram edit or a preset opened while walking blends in over this many\n"
+                      "strides from the next LF touch-down (the hind pair re-phases on its own cycle); 0: at once");
 
   // Built-in patterns, one click away.
   ImGui::Spacing();

@@ -25,9 +25,17 @@ class GaitEditor {
  public:
   // Draws the editor into the current ImGui window, `height` pixels tall and the window's
   // remaining width. Edits `aps` in place; returns true if it changed this frame.
-  bool draw(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip, float height);
+  // While the robot blends into `aps` (a gait transition), `running` is the pattern it
+  // runs now and `progress` how far the blend is: the diagram shows the running pattern's
+  // stance as a light band over each bar, and the progress in its title.
+  bool draw(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip, float height,
+            const gait::ApsParams* running = nullptr, double progress = 1.0);
 
   bool dragging() const { return drag_.has_value(); }
+  // Strides over which a new pattern (a button, a drag, a field, a preset opened while
+  // walking) blends in; 0: at once. The "blend" field beside the pattern buttons.
+  double& blend_strides() { return blend_strides_; }
+  double blend_strides() const { return blend_strides_; }
   std::optional<DragTarget> drag_target() const;
 
   // The geometry of the last draw, in screen pixels, for the tests' mouse.
@@ -56,7 +64,7 @@ class GaitEditor {
   double row_origin(const gait::ApsParams& aps, int leg) const;
   double row_position(const gait::ApsParams& aps, int leg, float x) const;  // inverse of screen_x
   bool draw_diagram(gait::ApsParams& aps, const gait::GaitState& now, const gait::ContactStrip* strip, float width,
-                    float height);
+                    float height, const gait::ApsParams* running, double progress);
   bool draw_fields(gait::ApsParams& aps);
   std::optional<DragTarget> hit(const gait::ApsParams& aps, float x, float y) const;
 
@@ -66,6 +74,7 @@ class GaitEditor {
   std::optional<Drag> drag_;
   double origin_ = 0.0;
   bool lock_cycles_ = true;
+  double blend_strides_ = 2.0;
 };
 
 }  // namespace pronk::gui

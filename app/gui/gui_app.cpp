@@ -39,11 +39,18 @@ void GuiApp::load_preset(preset::Preset p, const fs::path& path) {
   saved_opt_settings_ = opt_settings_;
   setup_error_.clear();
   previewing_ = false;
-  // A new preset is a new robot: the live simulation starts over with it.
+  // Walking into another gait of the same engine: the robot blends into the new preset
+  // (sync_live_setup starts the transition). Otherwise it starts over with it.
+  if (live_ && gait_editor_.blend_strides() > 0 && live_->sim().walking() && !live_->fell() &&
+      setup_.simulation.engine == applied_.simulation.engine) {
+    trails_.clear();
+    return;
+  }
   auto terrain = live_ ? live_->sim().world().terrain() : std::vector<sim::TerrainBox>{};
   const bool playing = live_ ? live_->playing() : true;
   const double speed = live_ ? live_->speed() : 1.0;
   live_ = std::make_unique<LiveSim>(model_, setup_);
+  applied_ = setup_;
   for (const auto& box : terrain) live_->add_terrain(box);
   live_->set_playing(playing);
   live_->set_speed(speed);
@@ -159,16 +166,26 @@ void GuiApp::record_finished_edits() {
 void GuiApp::sync_live_setup() {
   const rollout::Setup* target = &setup_;
   if (previewing_ && opt_snapshot_.best) target = &*opt_snapshot_.best;
-  if (*target == live_->setup()) {
+  if (*target == applied_) {
     setup_error_.clear();
     return;
   }
   try {
-    // Parameters change live; the physics engine cannot: the robot restarts in the new one
-    // (an undo of the engine switch, a preset of the other engine, a preview).
-    const bool new_engine = target->simulation.engine != live_->setup().simulation.engine;
-    live_->set_setup(*target);
-    if (new_engine) live_->reset();
+    // A new gait pattern while walking blends in over the diagram's "blend" strides from the next stride
+    // (the motion, control and command that came with it too); other edits act at once.
+    // The physics engine cannot change live: the robot restarts in the new one (an undo
+    // of the engine switch, a preset of the other engine, a preview).
+    const bool new_engine = target->simulation.engine != applied_.simulation.engine;
+    const bool blend = gait_editor_.blend_strides() > 0 && !(target->gait == applied_.gait) &&
+                       target->simulation == applied_.simulation && live_->sim().walking() && !live_->fell();
+    if (blend) {
+      live_->begin_transition(
+          {0.0, gait_editor_.blend_strides(), "", target->gait, target->motion, target->control, target->command});
+    } else {
+      live_->set_setup(*target);
+      if (new_engine) live_->reset();
+    }
+    applied_ = *target;
     setup_error_.clear();
   } catch (const std::invalid_argument& e) {
     // A cross-field condition (e.g. swing_lateral_start < swing_lateral_end): the robot

@@ -114,6 +114,8 @@ class GuiApp {
   // and a message in the tab if it could not be written.
   bool export_plots(const std::filesystem::path& path);
   std::filesystem::path& plots_export_path() { return plots_export_path_; }
+  // The gait diagram's "blend" field (gait transitions; 0: at once).
+  double& blend_strides() { return gait_editor_.blend_strides(); }
   void preview_best(bool on);
   bool apply_best();
 
@@ -154,6 +156,7 @@ class GuiApp {
   std::string setup_error_;          // a cross-field problem of the edited setup
 
   std::unique_ptr<LiveSim> live_;
+  rollout::Setup applied_;           // what the live robot was last given (sync_live_setup)
   std::optional<motion::Command> command_override_;
   motion::Command command_sliders_;
 

@@ -36,6 +36,8 @@ class LiveSim {
 
   // Live parameter change; throws std::invalid_argument (the old setup stays) if invalid.
   void set_setup(const rollout::Setup& setup);
+  // A gait transition to `change` from the next LF touch-down (Simulation::begin_transition).
+  void begin_transition(const rollout::GaitChange& change) { sim_->begin_transition(change); }
   const rollout::Setup& setup() const { return sim_->setup(); }
 
   void set_playing(bool playing) { playing_ = playing; }

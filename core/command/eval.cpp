@@ -1,5 +1,6 @@
 #include "command/eval.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "rollout/robot_limits.h"
@@ -12,12 +13,41 @@ void check_eval_request(const EvalRequest& request) {
     std::snprintf(buf, sizeof buf, "--seconds is %g, expected a duration in (0, 3600]", request.seconds);
     throw CommandError(buf);
   }
+  double previous = 0.0;
+  for (const auto& c : request.changes) {
+    if (!(c.at_s >= previous) || c.at_s >= request.seconds) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "--then %s@%g: expected a gait time in [%g, %g) after the previous change",
+                    c.name.c_str(), c.at_s, previous, request.seconds);
+      throw CommandError(buf);
+    }
+    if (!(c.strides >= 0.0 && c.strides <= rollout::kMaxTransitionStrides)) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "--blend is %g, expected a number of strides in [0, %g]", c.strides,
+                    rollout::kMaxTransitionStrides);
+      throw CommandError(buf);
+    }
+    previous = c.at_s;
+  }
+}
+
+rollout::GaitChange gait_change_to(const preset::Preset& target, const std::string& name, double at_s, double strides) {
+  rollout::GaitChange c;
+  c.at_s = at_s;
+  c.strides = strides;
+  c.name = name;
+  c.gait = target.gait;
+  c.motion = target.motion;
+  c.control = target.control;
+  c.command = target.command;
+  return c;
 }
 
 Evaluation evaluate(const model::RobotModel& robot, const preset::Preset& preset, const EvalRequest& request) {
   check_eval_request(request);
   rollout::Setup setup = preset.setup();
   if (request.noise) setup.simulation.sensor = rollout::SensorNoise::robot_like();
+  setup.changes = request.changes;
   const rollout::RolloutOptions options{request.seconds, true, request.on_step};
   Evaluation e;
   e.metrics = rollout::run_rollout(robot, setup, options).metrics;
@@ -25,6 +55,7 @@ Evaluation evaluate(const model::RobotModel& robot, const preset::Preset& preset
   e.cost = optimize::rollout_cost(e.metrics, request.seconds, o.weights, o.targets);
   e.limits = rollout::exceeded_limits(robot, e.metrics);
   e.simulation_only = preset.description.find("simulation only") != std::string::npos;
+  e.transitions = rollout::transition_reports(setup, e.metrics);
   return e;
 }
 
@@ -75,6 +106,25 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
   j["real_time_factor"] = m.real_time_factor;
   // A gait that needs more than the robot has (the paper's pace and gallop) says so.
   j["simulation_only"] = e.simulation_only;
+  if (!e.transitions.empty()) {
+    // NaN (a leg that did not step) is null in JSON.
+    auto number = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
+    J list = J::array();
+    for (const auto& t : e.transitions) {
+      J strides = J::array();
+      for (const auto& s : t.strides_after)
+        strides.push_back({{"start_s", s.start_s},
+                           {"lags", {number(s.lags[0]), number(s.lags[1]), number(s.lags[2])}},
+                           {"worst_error", number(s.worst_error)}});
+      list.push_back({{"to", t.to},
+                      {"at_s", t.at_s},
+                      {"blend_strides", t.strides},
+                      {"planned_lags", {t.planned[0], t.planned[1], t.planned[2]}},
+                      {"settled_stride", t.settled_stride >= 0 ? J(t.settled_stride) : J(nullptr)},
+                      {"strides", strides}});
+    }
+    j["transitions"] = list;
+  }
   return j;
 }
 

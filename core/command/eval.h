@@ -13,6 +13,7 @@
 #include "optimize/cost.h"
 #include "preset/preset.h"
 #include "rollout/metrics.h"
+#include "rollout/transition_report.h"
 
 namespace pronk::command {
 
@@ -21,7 +22,13 @@ struct EvalRequest {
   bool noise = false;      // robot-like sensor noise (SensorNoise::robot_like)
   // Called after every physics step (the trace); may be empty.
   std::function<void(const rollout::Simulation&)> on_step;
+  // Gait transitions during the roll-out (`--then`), in time order.
+  std::vector<rollout::GaitChange> changes;
 };
+
+// A change to `target`'s gait, motion, control and command at gait time `at_s`, blended
+// over `strides` fore cycles (rollout::GaitChange).
+rollout::GaitChange gait_change_to(const preset::Preset& target, const std::string& name, double at_s, double strides);
 
 // Throws CommandError ("--seconds is 0, expected a duration in (0, 3600]").
 void check_eval_request(const EvalRequest& request);
@@ -31,6 +38,7 @@ struct Evaluation {
   optimize::CostBreakdown cost;        // the preset's own objective (what pronk optimize minimised)
   std::vector<std::string> limits;     // the robot limits the roll-out exceeded
   bool simulation_only = false;        // the preset says it needs more than the robot has
+  std::vector<rollout::TransitionReport> transitions;   // one per change of the request
 };
 
 // Checks the request, then rolls the preset out.

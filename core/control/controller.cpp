@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "motion/leg_geometry.h"
+#include "param/blend.h"
 
 namespace pronk::control {
 namespace {
@@ -56,7 +57,15 @@ void Controller::reset() {
 
 void Controller::set_params(const ControllerParams& params) {
   params_ = checked(params);
+  blend_.reset();
   contact_.set_params(params_.contact);
+}
+
+void Controller::begin_transition(const gait::ApsParams& gait, const motion::MotionParams& motion,
+                                  const ControllerParams& params, double strides, motion::TransitionStart start) {
+  checked(params);
+  motion_.begin_transition(gait, motion, strides, start);   // throws before anything changed
+  blend_ = ParamsBlend{params_, params};
 }
 
 const JointCommand& Controller::update(double dt, const Measurement& m, const motion::Command& command) {
@@ -66,6 +75,14 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
   for (int leg = 0; leg < 4; ++leg) frames[leg] = model_.leg_frames(leg, m.q.segment<3>(3 * leg));
   const motion::MotionPlan& plan = motion_.update(dt, motion_input(m, frames), command);
   tick_.plan = plan;
+  if (blend_ && !motion_.clock().pending()) {
+    // The gains follow the gait clock's transition, and are the target's once it ended.
+    const ParamsBlend b = *blend_;
+    const auto& clock = motion_.clock();
+    set_params(clock.in_transition() ? param::blend(b.from, b.to, clock.transition_progress()) : b.to);
+    if (clock.in_transition()) blend_ = b;
+  }
+
 
   // Where each foot is and how fast it moves (world), from the measured joints.
   std::array<Eigen::Vector3d, 4> foot_world, foot_velocity;

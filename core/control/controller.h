@@ -10,6 +10,7 @@
 // angles and speeds, foot contact flags), so noise can be added in front of it.
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "control/contact_state.h"
 #include "control/controller_params.h"
@@ -56,6 +57,13 @@ class Controller {
   void set_gait(const gait::ApsParams& gait) { motion_.set_gait(gait); }
   void set_motion(const motion::MotionParams& motion) { motion_.set_motion(motion); }
   void set_params(const ControllerParams& params);
+  // A gait transition while running (gait/transition.h): over `strides` fore cycles the
+  // gait pattern, the motion and the controller parameters all move to the new set by the
+  // gait clock's progress. set_gait, set_motion and set_params still act at once (the
+  // last two end their part of the blend). Throws std::invalid_argument and changes
+  // nothing if a set is invalid.
+  void begin_transition(const gait::ApsParams& gait, const motion::MotionParams& motion, const ControllerParams& params,
+                        double strides, motion::TransitionStart start = motion::TransitionStart::Now);
 
   const ControllerParams& params() const { return params_; }
   const motion::MotionGenerator& motion_generator() const { return motion_; }
@@ -65,6 +73,10 @@ class Controller {
  private:
   const model::RobotModel& model_;
   ControllerParams params_;
+  struct ParamsBlend {
+    ControllerParams from, to;
+  };
+  std::optional<ParamsBlend> blend_;   // during a transition
   motion::MotionGenerator motion_;
   ContactStateMachine contact_;
   // The robot starts standing: a leg joins the gait at its first planned touch-down and

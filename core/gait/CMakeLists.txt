@@ -6,6 +6,7 @@ add_library(pronk_gait STATIC
   diagram.cpp
   contact_strip.cpp
   classify.cpp
+  transition.cpp
   patterns.cpp
 )
 target_include_directories(pronk_gait PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -1,5 +1,8 @@
 #include "gait/schedule.h"
 
+#include "gait/transition.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -79,6 +82,10 @@ GaitClock::GaitClock(const ApsParams& aps) : aps_(aps) {
 }
 
 void GaitClock::reset() {
+  if (transition_) aps_ = transition_->to;
+  if (pending_) aps_ = pending_->target;
+  transition_.reset();
+  pending_.reset();
   time_s_ = 0.0;
   fore_phase_ = 0.0;
   fore_cycles_ = 0;
@@ -105,8 +112,46 @@ void accumulate(double& phase, std::int64_t& cycles, double delta) {
 void GaitClock::advance(double dt) {
   if (!(dt >= 0.0) || !std::isfinite(dt)) throw std::invalid_argument("GaitClock::advance: dt must be >= 0 and finite");
   time_s_ += dt;
-  accumulate(fore_phase_, fore_cycles_, dt / aps_.cycle_fore_s);
-  accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
+  const double fore = dt / aps_.cycle_fore_s;
+  const std::int64_t cycles = fore_cycles_;
+  accumulate(fore_phase_, fore_cycles_, fore);
+  if (pending_ && fore_cycles_ != cycles) {
+    // LF touched down during this tick: the hind clock still moves at the old rate for
+    // it, then the transition starts.
+    accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
+    const Pending p = *pending_;
+    begin_transition(p.target, p.strides);
+    return;
+  }
+  if (!transition_) {
+    accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
+    return;
+  }
+  Transition& tr = *transition_;
+  // The share of this tick's fore cycles still inside the transition: the last tick
+  // steers only up to the transition's end, so the pair offset lands on the target.
+  double done = fore / tr.strides;
+  const bool last = tr.progress + done >= 1.0;
+  if (last) done = 1.0 - tr.progress;
+  accumulate(hind_phase_, hind_cycles_, dt / tr.blend_hind_s - tr.pair_shift * done);
+  if (last) {
+    aps_ = tr.to;
+    transition_.reset();
+    return;
+  }
+  tr.progress += done;
+  steer(tr);
+}
+
+void GaitClock::steer(Transition& tr) {
+  aps_ = blend_aps(tr.from, tr.to, tr.progress);
+  aps_.lag_pair = wrap01(fore_phase_ - hind_phase_);
+  // The hind clock's own period: the blended D_h, plus the drift that moves the pair
+  // offset by pair_shift over the transition's strides. What the schedule (stance and
+  // swing durations, next touch-downs) of the hind legs runs on meanwhile.
+  tr.blend_hind_s = aps_.cycle_hind_s;
+  const double rate = 1.0 / aps_.cycle_hind_s - tr.pair_shift / (tr.strides * aps_.cycle_fore_s);
+  aps_.cycle_hind_s = std::clamp(1.0 / rate, 0.05, 60.0);
 }
 
 void GaitClock::set_params(const ApsParams& aps) {
@@ -114,7 +159,37 @@ void GaitClock::set_params(const ApsParams& aps) {
   // A later LH touch-down (larger PL) means the hind clock reads less now.
   const double shift = (aps.lag_pair - aps_.lag_pair) * aps.cycle_fore_s / aps.cycle_hind_s;
   aps_ = aps;
+  transition_.reset();
+  pending_.reset();
   if (shift != 0.0) accumulate(hind_phase_, hind_cycles_, -shift);
+}
+
+void GaitClock::begin_transition_at_next_stride(const ApsParams& target, double strides) {
+  throw_if_invalid(target);
+  if (std::isnan(strides)) throw std::invalid_argument("GaitClock::begin_transition: strides is NaN");
+  pending_ = Pending{target, strides};
+}
+
+void GaitClock::begin_transition(const ApsParams& target, double strides) {
+  throw_if_invalid(target);
+  if (std::isnan(strides)) throw std::invalid_argument("GaitClock::begin_transition: strides is NaN");
+  pending_.reset();
+  if (strides <= 0.0) {
+    set_params(target);
+    return;
+  }
+  // One stride at least: the hind clock then runs at no less than half its rate.
+  strides = std::max(strides, 1.0);
+  Transition tr;
+  tr.from = aps_;
+  if (transition_) tr.from.cycle_hind_s = transition_->blend_hind_s;   // the blend, not its drift
+  tr.to = target;
+  tr.strides = strides;
+  // The pair offset now, and where the target has it (its pair lag, in hind cycles).
+  const double offset = wrap01(fore_phase_ - hind_phase_);
+  tr.pair_shift = lag_difference(offset, wrap01(pair_offset_in_hind_cycles(target)));
+  transition_ = tr;
+  steer(*transition_);
 }
 
 GaitState GaitClock::state() const { return evaluate(aps_, fore_phase_, hind_phase_, time_s_); }

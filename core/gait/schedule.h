@@ -14,6 +14,7 @@
 // With constant parameters the two agree to rounding.
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "gait/aps.h"
 #include "gait/legs.h"
@@ -67,7 +68,30 @@ class GaitClock {
   // change (in fore cycles), i.e. shifts the hind clock; changed fore, hind lags and duty
   // factors act through the legs' offsets at once, as the new pattern defines them.
   // Throws std::invalid_argument (and keeps the old parameters) if aps is invalid.
+  // Any transition under way ends here: the new parameters hold from now.
   void set_params(const ApsParams& aps);
+
+  // A gait transition (gait/transition.h): from the current parameters to `target` over
+  // `strides` fore cycles (counted at the blended D_f). Durations, duty factors and the
+  // fore and hind lags are interpolated by the fraction of strides done; the hind clock
+  // runs at its own rate meanwhile, so that the pair offset (fore phase - hind phase)
+  // moves the shorter way round to the target's pair lag and arrives with the last
+  // stride. params() is the blend: its lag_pair is the pair offset the clocks have now and
+  // its cycle_hind_s the hind clock's period, re-phasing included. A new transition during
+  // one starts from the blend. strides <= 0 is set_params(target); below 1 it is 1.
+  // Throws std::invalid_argument (and changes nothing) if target is invalid or strides NaN.
+  void begin_transition(const ApsParams& target, double strides);
+  // The same, starting at the next LF touch-down (fore phase 0), so that a transition
+  // always sets out from the same point of the gait wherever it was asked for. Until
+  // then the clock runs on unchanged and pending() is true; set_params, reset and a
+  // begin_transition drop the pending one.
+  void begin_transition_at_next_stride(const ApsParams& target, double strides);
+  bool pending() const { return pending_.has_value(); }
+  bool in_transition() const { return transition_.has_value(); }
+  // Fraction of the transition done, [0, 1); 1 when none is under way.
+  double transition_progress() const { return transition_ ? transition_->progress : 1.0; }
+  // Where the current transition goes; params() when none is under way.
+  const ApsParams& target() const { return transition_ ? transition_->to : aps_; }
 
   const ApsParams& params() const { return aps_; }
   double time_s() const { return time_s_; }
@@ -83,7 +107,25 @@ class GaitClock {
   bool operator==(const GaitClock&) const = default;
 
  private:
+  struct Transition {
+    ApsParams from, to;
+    double strides = 1.0;
+    double progress = 0.0;     // [0, 1)
+    double pair_shift = 0.0;   // cycles the pair offset moves over the whole transition
+    double blend_hind_s = 0.0; // the blended D_h before the drift that re-phases the pair
+    bool operator==(const Transition&) const = default;
+  };
+  // The blended parameters at tr.progress, with the hind period that re-phases the pair.
+  void steer(Transition& tr);
+
+  struct Pending {
+    ApsParams target;
+    double strides = 0.0;
+    bool operator==(const Pending&) const = default;
+  };
   ApsParams aps_;
+  std::optional<Transition> transition_;
+  std::optional<Pending> pending_;
   double time_s_ = 0.0;
   double fore_phase_ = 0.0;
   double hind_phase_ = 0.0;

@@ -8,6 +8,7 @@
 #include "motion/com_target.h"
 #include "motion/foot_placement.h"
 #include "motion/swing_trajectory.h"
+#include "param/blend.h"
 
 namespace pronk::motion {
 namespace {
@@ -54,13 +55,38 @@ void MotionGenerator::set_gait(const gait::ApsParams& gait) { clock_.set_params(
 
 void MotionGenerator::set_motion(const MotionParams& motion) {
   throw_if_invalid(motion);
+  blend_.reset();
   params_ = motion;
   hip_heights_ = HipHeights(params_);
   swing_height_ = SwingHeightCurve(params_.swing_apex_m, params_.swing_apex_phase);
 }
 
+void MotionGenerator::begin_transition(const gait::ApsParams& gait, const MotionParams& motion, double strides,
+                                       TransitionStart start) {
+  throw_if_invalid(motion);
+  // Both throw before anything changed.
+  if (start == TransitionStart::NextStride)
+    clock_.begin_transition_at_next_stride(gait, strides);
+  else
+    clock_.begin_transition(gait, strides);
+  blend_ = MotionBlend{params_, motion};
+  follow_transition();
+}
+
+void MotionGenerator::follow_transition() {
+  if (!blend_ || clock_.pending()) return;
+  const MotionBlend b = *blend_;
+  if (clock_.in_transition()) {
+    set_motion(param::blend(b.from, b.to, clock_.transition_progress()));
+    blend_ = b;
+  } else {
+    set_motion(b.to);
+  }
+}
+
 void MotionGenerator::start(const MeasuredState& s) {
-  clock_.reset();
+  clock_.reset();   // ends a transition at its target
+  follow_transition();
   heading_ = heading_of(s.base_orientation);
   const gait::GaitState g = clock_.state();
   for (int leg = 0; leg < gait::kNumLegs; ++leg) {
@@ -78,6 +104,7 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
     start(s);
   } else {
     clock_.advance(dt);
+    follow_transition();
     heading_ = wrap_angle(heading_ + c.yaw_rate_radps * dt);
   }
   const gait::GaitState g = clock_.state();

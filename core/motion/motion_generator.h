@@ -8,6 +8,8 @@
 // each leg's lift-off position and foothold, and the integrated heading. Its whole state
 // is copyable (a copy continues exactly like the original), and gait and motion
 // parameters can be changed between ticks without a jump in the gait phase.
+#include <optional>
+
 #include "gait/aps.h"
 #include "gait/schedule.h"
 #include "motion/hip_heights.h"
@@ -17,6 +19,8 @@
 #include "motion/rbf.h"
 
 namespace pronk::motion {
+
+enum class TransitionStart { Now, NextStride };
 
 class MotionGenerator {
  public:
@@ -35,8 +39,15 @@ class MotionGenerator {
   // Live parameter changes, effective from the next update(); see GaitClock::set_params
   // for what happens to the phases. Throw std::invalid_argument and keep the old
   // parameters if the new ones are invalid.
+  // set_motion ends a motion blend under way (the gait's goes on).
   void set_gait(const gait::ApsParams& gait);
   void set_motion(const MotionParams& motion);
+  // A gait transition (gait/transition.h): the clock blends to `gait` over `strides` fore
+  // cycles and the motion parameters follow by the same fraction, reaching `motion` with
+  // the last stride; from now, or from the next LF touch-down (GaitClock). Throws
+  // std::invalid_argument and changes nothing if a set is invalid.
+  void begin_transition(const gait::ApsParams& gait, const MotionParams& motion, double strides,
+                        TransitionStart start = TransitionStart::Now);
 
   const gait::ApsParams& gait() const { return clock_.params(); }
   const MotionParams& motion() const { return params_; }
@@ -59,8 +70,15 @@ class MotionGenerator {
   void start(const MeasuredState& state);
   void plan_leg(int leg, const MeasuredState& state, const Command& command, double measured_heading);
 
+  // The motion parameters at the clock's transition progress; the target once it ends.
+  void follow_transition();
+
   gait::GaitClock clock_;
   MotionParams params_;
+  struct MotionBlend {
+    MotionParams from, to;
+  };
+  std::optional<MotionBlend> blend_;
   LegGeometry geometry_;
   HipHeights hip_heights_;
   SwingHeightCurve swing_height_;

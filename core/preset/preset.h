@@ -48,7 +48,7 @@ struct Preset {
   bool operator==(const Preset&) const = default;
 
   // What a roll-out of this preset needs, and back.
-  rollout::Setup setup() const { return {gait, motion, control, command, simulation}; }
+  rollout::Setup setup() const { return {gait, motion, control, command, simulation, {}}; }
   void set_setup(const rollout::Setup& s) {
     gait = s.gait;
     motion = s.motion;

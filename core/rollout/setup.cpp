@@ -24,6 +24,23 @@ std::vector<param::FieldError> Setup::validate() const {
   if (simulation.seed != std::floor(simulation.seed))
     errors.push_back({"simulation.seed", "simulation.seed is " + param::Range::format(simulation.seed) +
                                              ", expected a whole number"});
+  double previous_s = 0.0;
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    const GaitChange& c = changes[i];
+    const std::string at = "changes[" + std::to_string(i) + "].";
+    for (auto& e : c.gait.validate(at + "gait.")) errors.push_back(e);
+    for (auto& e : c.motion.validate(at + "motion.")) errors.push_back(e);
+    for (auto& e : c.control.validate(at + "control.")) errors.push_back(e);
+    param::check_ranges(c.command, at + "command.", errors);
+    if (!(c.at_s >= previous_s) || !std::isfinite(c.at_s))
+      errors.push_back({at + "at_s", at + "at_s is " + param::Range::format(c.at_s) + ", expected a gait time >= " +
+                                         param::Range::format(previous_s) + " (changes in time order)"});
+    else
+      previous_s = c.at_s;
+    if (!(c.strides >= 0.0 && c.strides <= kMaxTransitionStrides))
+      errors.push_back({at + "strides", at + "strides is " + param::Range::format(c.strides) +
+                                            ", expected a number of strides in [0, 100]"});
+  }
   return errors;
 }
 

@@ -4,6 +4,7 @@
 // settings. A preset file holds one Setup (plus optimization settings); a roll-out is a
 // pure function of it.
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -104,12 +105,30 @@ void visit_setup_fields(G& gait, M& motion, C& control, Cmd& command, Sim& simul
   simulation.visit(under("simulation."));
 }
 
+// A gait transition during a roll-out (gait/transition.h): at gait time `at_s` the gait,
+// motion and control parameters start blending to these over `strides` fore cycles, and
+// the commanded speeds ramp from the command of that moment to this command's end values
+// over the same strides. What `pronk eval --then` and the GUI's preset switch make.
+struct GaitChange {
+  double at_s = 0.0;
+  double strides = 2.0;
+  std::string name;   // what reports call the new gait (its preset's name)
+  gait::ApsParams gait;
+  motion::MotionParams motion;
+  control::ControllerParams control;
+  CommandProfile command;
+  bool operator==(const GaitChange&) const = default;
+};
+inline constexpr double kMaxTransitionStrides = 100.0;
+
 struct Setup {
   gait::ApsParams gait;
   motion::MotionParams motion;
   control::ControllerParams control;
   CommandProfile command;
   SimulationSettings simulation;
+  // Gait transitions, in time order (not tunable numbers: visit() leaves them out).
+  std::vector<GaitChange> changes;
   bool operator==(const Setup&) const = default;
 
   template <class F>

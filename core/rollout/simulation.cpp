@@ -79,7 +79,8 @@ Simulation::Simulation(const model::RobotModel& model, const Setup& setup, contr
 Simulation::Simulation(const model::RobotModel& model, const Setup& setup, const model::RobotModel& physical,
                        const sim::WorldSettings& world_settings, control::ForceSolverKind solver)
     : model_(model),
-      setup_(checked(setup)),
+      start_(checked(setup)),
+      setup_(setup),
       world_(physical, world_settings),
       controller_(model, setup.gait, setup.motion, setup.control, solver),
       sensing_(model, setup.simulation.sensor, setup.simulation.estimator,
@@ -89,6 +90,15 @@ Simulation::Simulation(const model::RobotModel& model, const Setup& setup, const
 }
 
 void Simulation::reset() {
+  if (setup_ != start_) {   // back from gait changes
+    setup_ = start_;
+    controller_.set_gait(setup_.gait);
+    controller_.set_motion(setup_.motion);
+    controller_.set_params(setup_.control);
+  }
+  next_change_ = 0;
+  command_origin_s_ = 0.0;
+  profile_ = setup_.command;
   stand_pose_ = standing_pose(model_, setup_.motion);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   // Hips at the mean planned height, feet just on the ground.
@@ -107,11 +117,34 @@ void Simulation::reset() {
 
 motion::Command Simulation::command() const {
   if (command_override_) return *command_override_;
-  return setup_.command.at(std::max(0.0, gait_time_s()), setup_.gait.cycle_fore_s);
+  return profile_.at(std::max(0.0, gait_time_s() - command_origin_s_), setup_.gait.cycle_fore_s);
+}
+
+void Simulation::begin_transition(const GaitChange& change) {
+  Setup target = setup_;
+  target.gait = change.gait;
+  target.motion = change.motion;
+  target.control = change.control;
+  target.command = change.command;
+  checked(target);
+  controller_.begin_transition(change.gait, change.motion, change.control, change.strides,
+                               motion::TransitionStart::NextStride);
+  // The speeds ramp from what is commanded now to the new gait's over the blend.
+  const double now = profile_.at(std::max(0.0, gait_time_s() - command_origin_s_), setup_.gait.cycle_fore_s).forward_mps;
+  profile_ = change.command;
+  profile_.forward_start_mps = now;
+  profile_.ramp_strides = change.strides;
+  command_origin_s_ = std::max(0.0, gait_time_s());
+  setup_ = target;
 }
 
 void Simulation::set_setup(const Setup& setup) {
   checked(setup);
+  start_ = setup;
+  if (!(setup.command == setup_.command)) {   // an edited command acts at once, from the gait's start
+    profile_ = setup.command;
+    command_origin_s_ = 0.0;
+  }
   controller_.set_gait(setup.gait);
   controller_.set_motion(setup.motion);
   controller_.set_params(setup.control);
@@ -135,6 +168,8 @@ void Simulation::step() {
     // carrying the weight with a feed-forward torque.
     command_ = settle_command(model_, stand_pose_, measurement_, setup_.control.legs);
   } else if (!controller_started_ || t >= next_tick_s_ - 1e-9) {
+    while (next_change_ < setup_.changes.size() && gait_time_s() >= setup_.changes[next_change_].at_s - 1e-9)
+      begin_transition(setup_.changes[next_change_++]);
     // With a 1 ms physics step a 400 Hz controller ticks every 2 or 3 steps; its dt is
     // the real time since the last tick, so the gait clock never drifts.
     const double dt = controller_started_ ? t - last_tick_s_ : 0.0;

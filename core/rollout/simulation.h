@@ -49,7 +49,17 @@ class Simulation {
   // Live changes (the GUI): parameters take effect at the next control tick without a
   // jump in the gait phase. Throws std::invalid_argument for an invalid setup.
   void set_setup(const Setup& setup);
+  // The setup in effect: the one given, or after a gait change its target's gait, motion,
+  // control and command. (The command that acts after a change ramps from the speed of
+  // that moment to the target command's end speed over the blend: command().)
   const Setup& setup() const { return setup_; }
+  // A gait transition now (GaitChange; its at_s is ignored): the setup's `changes` start
+  // these by themselves at their times, the GUI when a preset or pattern is picked.
+  // Throws std::invalid_argument for an invalid change.
+  void begin_transition(const GaitChange& change);
+  // The command profile in effect and the gait time it began (0, or the last change).
+  const CommandProfile& command_profile() const { return profile_; }
+  double command_origin_s() const { return command_origin_s_; }
   // Overrides the command profile (GUI sliders); nullopt returns to the profile.
   void set_command_override(std::optional<motion::Command> command) { command_override_ = command; }
   motion::Command command() const;
@@ -71,6 +81,7 @@ class Simulation {
 
  private:
   const model::RobotModel& model_;
+  Setup start_;   // as constructed or set: what reset() returns to
   Setup setup_;
   sim::World world_;
   control::Controller controller_;
@@ -87,6 +98,9 @@ class Simulation {
   FallCheck fall_;
   double fall_time_s_ = -1.0;
   std::optional<motion::Command> command_override_;
+  std::size_t next_change_ = 0;   // the first of setup_.changes not yet begun
+  CommandProfile profile_;        // the command profile in effect, from command_origin_s_
+  double command_origin_s_ = 0.0;
 };
 
 }  // namespace pronk::rollout

@@ -155,6 +155,54 @@ TEST_F(GuiHeadless, CycleHandlesAndPatternButtons) {
   EXPECT_EQ(app().live().resets(), 0);
 }
 
+// A pattern picked while the robot walks blends in (issue 12): from the next LF
+// touch-down the robot's pattern moves to the new one over the slider's strides, and
+// the simulation goes on; with the slider at 0 the pattern acts at once.
+TEST_F(GuiHeadless, APatternBlendsInWhileWalking) {
+  const auto& ed = app().gait_editor();
+  ASSERT_EQ(app().blend_strides(), 2.0);
+  const gait::ApsParams bound = gait::find_pattern("bound")->aps;
+  const gait::GaitClock& clock = app().live().sim().controller().motion_generator().clock();
+  gui_->click(*ed.pattern_button("bound"));
+  EXPECT_TRUE(app().setup().gait == bound);
+  EXPECT_TRUE(clock.pending() || clock.in_transition());
+  EXPECT_FALSE(clock.params() == bound);
+  // Frame by frame: the blend advances, the robot's pattern arrives, nothing resets.
+  bool saw_blend = false;
+  for (int i = 0; i < 400 && !(clock.params() == bound); ++i) {
+    gui_->frames(1);
+    const bool mid = clock.in_transition() && clock.transition_progress() > 0.2 && clock.transition_progress() < 0.8;
+    if (mid && !saw_blend) {   // for people: the diagram with the running pattern over the new one
+      const fs::path dir = fs::path(PRONK_BINARY_DIR) / "test_output";
+      fs::create_directories(dir);
+      render::write_png(gui_->pixels(), dir / "gui_blending.png");
+    }
+    saw_blend |= mid;
+  }
+  EXPECT_TRUE(saw_blend);
+  EXPECT_TRUE(clock.params() == bound);
+  EXPECT_FALSE(clock.in_transition());
+  EXPECT_EQ(app().live().resets(), 0);
+  // At once with the slider at 0.
+  app().blend_strides() = 0.0;
+  gui_->click(*ed.pattern_button("trot"));
+  gui_->frames(1);
+  EXPECT_TRUE(clock.params() == gait::find_pattern("trot")->aps);
+  EXPECT_FALSE(clock.pending());
+}
+
+// Opening a preset while walking blends into it without restarting the robot.
+TEST_F(GuiHeadless, OpeningAPresetWhileWalkingBlendsIntoIt) {
+  const double t0 = app().live().time_s();
+  ASSERT_TRUE(app().open(fs::path(PRONK_SOURCE_DIR) / "presets" / "static_walk.json"));
+  gui_->frames(1);
+  EXPECT_GT(app().live().time_s(), t0);   // the same robot, still walking
+  const auto target = preset::load(fs::path(PRONK_SOURCE_DIR) / "presets" / "static_walk.json").setup();
+  EXPECT_TRUE(app().live().setup().gait == target.gait);
+  const gait::GaitClock& clock = app().live().sim().controller().motion_generator().clock();
+  EXPECT_TRUE(clock.pending() || clock.in_transition());
+}
+
 TEST_F(GuiHeadless, ShortcutsPlayPauseResetAndSave) {
   const fs::path dir = fs::path(PRONK_BINARY_DIR) / "test_output" / "gui_save";
   fs::remove_all(dir);
