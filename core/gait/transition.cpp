@@ -6,8 +6,13 @@
 namespace pronk::gait {
 
 double lag_difference(double a, double b) {
+  // Half a cycle apart either way is the same distance; the tie goes backwards (the later
+  // leg catches up), and "half" allows for rounding: a pair offset that a transition left
+  // at 1e-12 instead of 0 must not turn the next transition round. Which way the tie goes
+  // matters: the walking trot blends into the pronk and back without a fall this way and
+  // falls the other way (docs/results.md).
   const double d = wrap01(b - a);
-  return d >= 0.5 ? d - 1.0 : d;
+  return d >= 0.5 - 1e-9 ? d - 1.0 : d;
 }
 
 namespace {

@@ -10,7 +10,8 @@
 
 namespace pronk::gait {
 
-// b - a taken the shorter way round the cycle: in [-0.5, 0.5).
+// b - a taken the shorter way round the cycle: in [-0.5, 0.5) (a tie, to within 1e-9,
+// is -0.5).
 double lag_difference(double a, double b);
 
 // The pattern a fraction `progress` in [0, 1] of the way from `from` to `to` (the pair lag

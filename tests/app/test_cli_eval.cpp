@@ -108,3 +108,81 @@ TEST(CliEval, AnUnknownEngineIsOneLine) {
   EXPECT_EQ(r.err.rfind("pronk eval: --engine ode: expected bullet or mujoco", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
+
+// Issue 12's gait transitions: walk -> trot -> pronk while running, at several moments of
+// the gait, in both engines. No fall; the trot's and the pronk's lags reach their diagram
+// (within 0.05 cycle, kLagTolerance) in the first strides after a one-stride blend.
+TEST(CliEvalTransitions, WalkTrotPronkWithoutAFall) {
+  const std::pair<double, double> moments[] = {{5.0, 13.0}, {6.6, 15.1}, {4.4, 10.9}};
+  for (const char* engine : {"bullet", "mujoco"}) {
+    for (const auto& [to_trot, to_pronk] : moments) {
+      char args[512];
+      std::snprintf(args, sizeof args, "eval --preset %s --then %s@%g --then %s@%g --blend 1 --seconds %g --engine %s --json",
+                    preset("static_walk").c_str(), preset("walking_trot").c_str(), to_trot, preset("pronk").c_str(),
+                    to_pronk, to_pronk + 7.0, engine);
+      const auto r = run_pronk(args);
+      if (r.status != 0 && r.err.find("MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+      ASSERT_EQ(r.status, 0) << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      const std::string at = std::string(engine) + " at " + std::to_string(to_trot) + " / " + std::to_string(to_pronk);
+      EXPECT_FALSE(j["fell"].get<bool>()) << at << ": " << j["fall_reason"];
+      ASSERT_EQ(j["transitions"].size(), 2u);
+      const auto& trot = j["transitions"][0];
+      const auto& pronk = j["transitions"][1];
+      EXPECT_EQ(trot["to"], "walking_trot");
+      EXPECT_EQ(pronk["to"], "pronk");
+      // In strides counted from the change: the blend's own stride, then the new gait.
+      // (MuJoCo's walking trot runs its LH 0.051-0.053 cycle late even without a change,
+      // so its trot is held to the tolerance plus that offset.)
+      const auto& strides = trot["strides"];
+      ASSERT_GE(strides.size(), 4u) << at;
+      for (int k = 2; k < 4; ++k)
+        EXPECT_LT(strides[k]["worst_error"].get<double>(), std::string(engine) == "mujoco" ? 0.06 : 0.05) << at << " stride " << k + 1;
+      ASSERT_FALSE(pronk["settled_stride"].is_null()) << at;
+      EXPECT_LE(pronk["settled_stride"].get<int>(), 4) << at;
+    }
+  }
+}
+
+// The --json report of walking trot -> pronk -> walking trot: every stride after a change,
+// in order, with its three lags against the new diagram, and the trot back on its own.
+TEST(CliEvalTransitions, ReportsEveryStrideAgainstTheNewDiagram) {
+  const auto r = run_pronk("eval --preset " + preset("walking_trot") + " --then " + preset("pronk") +
+                           "@4 --then " + preset("walking_trot") + "@9 --seconds 14 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["fell"].get<bool>()) << j["fall_reason"];
+  const auto& back = j["transitions"][1];
+  EXPECT_EQ(back["at_s"].get<double>(), 9.0);
+  EXPECT_EQ(back["blend_strides"].get<double>(), 2.0);
+  EXPECT_EQ(back["planned_lags"], nlohmann::json::parse("[0.5, 0.5, 0.5]"));
+  double last_start = 9.0;
+  for (const auto& s : back["strides"]) {
+    EXPECT_GE(s["start_s"].get<double>(), last_start);   // in order, after the change
+    last_start = s["start_s"].get<double>();
+    ASSERT_EQ(s["lags"].size(), 3u);
+  }
+  ASSERT_GE(back["strides"].size(), 5u);
+  EXPECT_LT(back["strides"][4]["worst_error"].get<double>(), 0.05);   // the trot again
+}
+
+TEST(CliEvalTransitions, BadThenArgumentsAreOneLine) {
+  const std::string base = "eval --preset " + preset("walking_trot") + " --seconds 5 ";
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"--then " + preset("pronk"), "expected PRESET@SECONDS"},
+      {"--then " + preset("pronk") + "@soon", "'soon' is not a number"},
+      {"--then " + preset("pronk") + "@7", "expected a gait time in [0, 5)"},
+      {"--then " + preset("pronk") + "@3 --then " + preset("bound") + "@2", "after the previous change"},
+      {"--then /no/such.json@2", "/no/such.json"},
+      {"--then " + std::string(PRONK_SOURCE_DIR) + "/presets/a1/trot.json@2", "robot 'a1'"},
+      {"--then " + preset("pronk") + "@2 --blend 500", "--blend is 500"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_pronk(base + c.args);
+    EXPECT_EQ(r.status, 1) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}

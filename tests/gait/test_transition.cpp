@@ -27,8 +27,27 @@ TEST(Transition, LagDifferenceTakesTheShorterWay) {
   EXPECT_DOUBLE_EQ(lag_difference(0.9, 0.1), 0.2);   // forward across the wrap
   EXPECT_DOUBLE_EQ(lag_difference(0.1, 0.9), -0.2);
   EXPECT_DOUBLE_EQ(lag_difference(0.0, 1.0), 0.0);   // a pace's PL 1 is PL 0
-  EXPECT_GE(lag_difference(0.0, 0.5), -0.5);
-  EXPECT_LT(lag_difference(0.0, 0.5), 0.5);
+  // Half a cycle is a tie, and it goes backwards whatever rounding left behind.
+  EXPECT_DOUBLE_EQ(lag_difference(0.0, 0.5), -0.5);
+  EXPECT_DOUBLE_EQ(lag_difference(0.5, 0.0), -0.5);
+  EXPECT_NEAR(lag_difference(1e-12, 0.5), -0.5, 1e-9);
+  EXPECT_NEAR(lag_difference(0.5, 1e-12), -0.5, 1e-9);
+  EXPECT_NEAR(lag_difference(1.0 - 1e-12, 0.5), -0.5, 1e-9);
+}
+
+// Trot -> pronk -> trot: both times the hind pair re-phases the same way (it runs faster),
+// though the first transition leaves the pair offset a rounding error away from 0.
+TEST(Transition, ConsecutiveTransitionsTurnTheSameWay) {
+  const ApsParams trot = find_pattern("trot")->aps, pronk = find_pattern("pronk")->aps;
+  GaitClock clock(trot);
+  clock.advance(0.3);
+  for (const ApsParams& to : {pronk, trot, pronk}) {
+    clock.begin_transition(to, 2.0);
+    clock.advance(kTick);
+    EXPECT_LT(clock.params().cycle_hind_s, clock.params().cycle_fore_s);
+    while (clock.in_transition()) clock.advance(kTick);
+    EXPECT_NEAR(phase_distance(pair_offset(clock), wrap01(to.lag_pair)), 0.0, 1e-9);
+  }
 }
 
 TEST(Transition, BlendInterpolatesDurationsDutiesAndLags) {
