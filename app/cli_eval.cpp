@@ -34,7 +34,7 @@ struct EvalOptions {
   std::string robot;
   std::string engine;
   std::vector<std::string> then;   // "PRESET@SECONDS"
-  double blend_strides = 2.0;
+  double blend_strides = 1.0;
 };
 
 // "--then PRESET@SECONDS": the preset file and the gait time of the change. Throws
@@ -249,7 +249,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--then", opt->then,
                   "Change the gait while running: PRESET@SECONDS (gait time), repeatable, in time order")
       ->take_all();
-  cmd->add_option("--blend", opt->blend_strides, "Strides over which each --then change blends (default 2; 0: at once)");
+  cmd->add_option("--blend", opt->blend_strides, "Strides over which each --then change blends (default 1; 0: at once)");
   cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");
   cmd->callback([opt] { set_exit_status(run_eval(*opt)); });
 }

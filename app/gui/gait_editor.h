@@ -74,7 +74,7 @@ class GaitEditor {
   std::optional<Drag> drag_;
   double origin_ = 0.0;
   bool lock_cycles_ = true;
-  double blend_strides_ = 2.0;
+  double blend_strides_ = 1.0;
 };
 
 }  // namespace pronk::gui

@@ -111,7 +111,7 @@ void visit_setup_fields(G& gait, M& motion, C& control, Cmd& command, Sim& simul
 // over the same strides. What `pronk eval --then` and the GUI's preset switch make.
 struct GaitChange {
   double at_s = 0.0;
-  double strides = 2.0;
+  double strides = 1.0;
   std::string name;   // what reports call the new gait (its preset's name)
   gait::ApsParams gait;
   motion::MotionParams motion;

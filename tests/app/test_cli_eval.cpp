@@ -131,13 +131,17 @@ TEST(CliEvalTransitions, WalkTrotPronkWithoutAFall) {
       const auto& pronk = j["transitions"][1];
       EXPECT_EQ(trot["to"], "walking_trot");
       EXPECT_EQ(pronk["to"], "pronk");
-      // In strides counted from the change: the blend's own stride, then the new gait.
-      // (MuJoCo's walking trot runs its LH 0.051-0.053 cycle late even without a change,
-      // so its trot is held to the tolerance plus that offset.)
+      // In strides counted from the change: the blend's own stride, then the new gait, the
+      // trot on its diagram from the third stride on. MuJoCo's walking trot runs its LH
+      // 0.051-0.053 cycle late even without a change (docs/results.md), so there it is held
+      // to that offset. The pronk settles by the third stride in most roll-outs, but one
+      // of its four feet now and then lands 0.2 cycle off in the third (6.6 / 15.1 s in
+      // Bullet: docs/results.md counts how often), so it is held to the fourth.
+      const bool mujoco = std::string(engine) == "mujoco";
       const auto& strides = trot["strides"];
       ASSERT_GE(strides.size(), 4u) << at;
       for (int k = 2; k < 4; ++k)
-        EXPECT_LT(strides[k]["worst_error"].get<double>(), std::string(engine) == "mujoco" ? 0.06 : 0.05) << at << " stride " << k + 1;
+        EXPECT_LT(strides[k]["worst_error"].get<double>(), mujoco ? 0.06 : 0.05) << at << " stride " << k + 1;
       ASSERT_FALSE(pronk["settled_stride"].is_null()) << at;
       EXPECT_LE(pronk["settled_stride"].get<int>(), 4) << at;
     }
@@ -154,7 +158,7 @@ TEST(CliEvalTransitions, ReportsEveryStrideAgainstTheNewDiagram) {
   ASSERT_FALSE(j["fell"].get<bool>()) << j["fall_reason"];
   const auto& back = j["transitions"][1];
   EXPECT_EQ(back["at_s"].get<double>(), 9.0);
-  EXPECT_EQ(back["blend_strides"].get<double>(), 2.0);
+  EXPECT_EQ(back["blend_strides"].get<double>(), 1.0);
   EXPECT_EQ(back["planned_lags"], nlohmann::json::parse("[0.5, 0.5, 0.5]"));
   double last_start = 9.0;
   for (const auto& s : back["strides"]) {

@@ -160,7 +160,7 @@ TEST_F(GuiHeadless, CycleHandlesAndPatternButtons) {
 // the simulation goes on; with the slider at 0 the pattern acts at once.
 TEST_F(GuiHeadless, APatternBlendsInWhileWalking) {
   const auto& ed = app().gait_editor();
-  ASSERT_EQ(app().blend_strides(), 2.0);
+  ASSERT_EQ(app().blend_strides(), 1.0);
   const gait::ApsParams bound = gait::find_pattern("bound")->aps;
   const gait::GaitClock& clock = app().live().sim().controller().motion_generator().clock();
   gui_->click(*ed.pattern_button("bound"));
