@@ -37,13 +37,23 @@ struct EvalOptions {
   double blend_strides = 1.0;
 };
 
-// "--then PRESET@SECONDS": the preset file and the gait time of the change. Throws
-// CommandError for a malformed value or a preset that does not load.
+// "--then PRESET@SECONDS[:spread]": the preset file, the gait time of the change and how
+// the legs re-phase (":spread": gait::Rephase::LeastMovement). Throws CommandError for a
+// malformed value or a preset that does not load.
 rollout::GaitChange parse_then(const std::string& arg, const preset::Preset& first, double strides) {
   const auto at = arg.rfind('@');
   if (at == std::string::npos || at == 0 || at + 1 == arg.size())
-    throw command::CommandError("--then " + arg + ": expected PRESET@SECONDS (presets/bound.json@6)");
-  const std::string path = arg.substr(0, at), time = arg.substr(at + 1);
+    throw command::CommandError("--then " + arg + ": expected PRESET@SECONDS[:spread] (presets/bound.json@6)");
+  const std::string path = arg.substr(0, at);
+  std::string time = arg.substr(at + 1);
+  auto how = gait::Rephase::KeepLf;
+  if (const auto colon = time.find(':'); colon != std::string::npos) {
+    const std::string mode = time.substr(colon + 1);
+    if (mode != "spread")
+      throw command::CommandError("--then " + arg + ": '" + mode + "' is not a way to re-phase (expected :spread or nothing)");
+    how = gait::Rephase::LeastMovement;
+    time = time.substr(0, colon);
+  }
   double t = 0.0;
   try {
     std::size_t used = 0;
@@ -63,13 +73,16 @@ rollout::GaitChange parse_then(const std::string& arg, const preset::Preset& fir
                                 (target.robot.empty() ? "starleth" : target.robot) + "', the first for '" +
                                 (first.robot.empty() ? "starleth" : first.robot) + "'");
   const std::string name = target.name.empty() ? std::filesystem::path(path).stem().string() : target.name;
-  return command::gait_change_to(target, name, t, strides);
+  rollout::GaitChange change = command::gait_change_to(target, name, t, strides);
+  change.rephase = how;
+  return change;
 }
 
 void print_transitions(const std::vector<rollout::TransitionReport>& transitions) {
   for (const auto& t : transitions) {
-    std::printf("\ntransition to %s at %.2f s, blended over %g strides; planned lags FL %.3f PL %.3f HL %.3f\n",
-                t.to.c_str(), t.at_s, t.strides, t.planned[0], t.planned[1], t.planned[2]);
+    std::printf("\ntransition to %s at %.2f s, blended over %g strides%s; planned lags FL %.3f PL %.3f HL %.3f\n",
+                t.to.c_str(), t.at_s, t.strides, t.rephase == gait::Rephase::LeastMovement ? " (spread)" : "",
+                t.planned[0], t.planned[1], t.planned[2]);
     if (t.settled_stride > 0)
       std::printf("           on the diagram (within %.2f cycle) from stride %d on\n", rollout::kLagTolerance,
                   t.settled_stride);
@@ -247,7 +260,8 @@ void add_eval_command(CLI::App& app) {
   add_robot_option(cmd, opt->robot);
   add_engine_option(cmd, opt->engine);
   cmd->add_option("--then", opt->then,
-                  "Change the gait while running: PRESET@SECONDS (gait time), repeatable, in time order")
+                  "Change the gait while running: PRESET@SECONDS (gait time), repeatable, in time order; "
+                  "PRESET@SECONDS:spread re-phases with the least movement of all four legs")
       ->take_all();
   cmd->add_option("--blend", opt->blend_strides, "Strides over which each --then change blends (default 1; 0: at once)");
   cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");

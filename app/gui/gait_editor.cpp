@@ -348,6 +348,10 @@ bool GaitEditor::draw_fields(gait::ApsParams& aps) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("a new pattern, a diagram edit or a preset opened while walking blends in over this many\n"
                       "strides from the next LF touch-down (the hind pair re-phases on its own cycle); 0: at once");
+  ImGui::Checkbox("spread", &spread_);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("re-phase in a blend with the least movement of all four legs (both clocks drift) instead\n"
+                      "of keeping LF's rhythm (gait/transition.h)");
 
   // Built-in patterns, one click away.
   ImGui::Spacing();

@@ -16,6 +16,7 @@
 
 #include "gait/aps.h"
 #include "gait/schedule.h"
+#include "gait/transition.h"
 #include "gui/gait_drag.h"
 #include "render/gait_diagram.h"
 
@@ -36,6 +37,10 @@ class GaitEditor {
   // walking) blends in; 0: at once. The "blend" field beside the pattern buttons.
   double& blend_strides() { return blend_strides_; }
   double blend_strides() const { return blend_strides_; }
+  // How the legs re-phase in a blend (gait/transition.h): the "spread" box ticks
+  // LeastMovement, else LF keeps its rhythm.
+  gait::Rephase rephase() const { return spread_ ? gait::Rephase::LeastMovement : gait::Rephase::KeepLf; }
+  void set_rephase(gait::Rephase how) { spread_ = how == gait::Rephase::LeastMovement; }
   std::optional<DragTarget> drag_target() const;
 
   // The geometry of the last draw, in screen pixels, for the tests' mouse.
@@ -75,6 +80,7 @@ class GaitEditor {
   double origin_ = 0.0;
   bool lock_cycles_ = true;
   double blend_strides_ = 1.0;
+  bool spread_ = false;
 };
 
 }  // namespace pronk::gui

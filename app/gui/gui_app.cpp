@@ -179,8 +179,14 @@ void GuiApp::sync_live_setup() {
     const bool blend = gait_editor_.blend_strides() > 0 && !(target->gait == applied_.gait) &&
                        target->simulation == applied_.simulation && live_->sim().walking() && !live_->fell();
     if (blend) {
-      live_->begin_transition(
-          {0.0, gait_editor_.blend_strides(), "", target->gait, target->motion, target->control, target->command});
+      rollout::GaitChange change;
+      change.strides = gait_editor_.blend_strides();
+      change.rephase = gait_editor_.rephase();
+      change.gait = target->gait;
+      change.motion = target->motion;
+      change.control = target->control;
+      change.command = target->command;
+      live_->begin_transition(change);
     } else {
       live_->set_setup(*target);
       if (new_engine) live_->reset();

@@ -119,6 +119,7 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
       list.push_back({{"to", t.to},
                       {"at_s", t.at_s},
                       {"blend_strides", t.strides},
+                      {"rephase", t.rephase == gait::Rephase::LeastMovement ? "spread" : "keep_lf"},
                       {"planned_lags", {t.planned[0], t.planned[1], t.planned[2]}},
                       {"settled_stride", t.settled_stride >= 0 ? J(t.settled_stride) : J(nullptr)},
                       {"strides", strides}});

@@ -62,10 +62,16 @@ void Controller::set_params(const ControllerParams& params) {
 }
 
 void Controller::begin_transition(const gait::ApsParams& gait, const motion::MotionParams& motion,
-                                  const ControllerParams& params, double strides, motion::TransitionStart start) {
+                                  const ControllerParams& params, double strides, motion::TransitionStart start,
+                                  gait::Rephase how) {
   checked(params);
-  motion_.begin_transition(gait, motion, strides, start);   // throws before anything changed
-  blend_ = ParamsBlend{params_, params};
+  motion_.begin_transition(gait, motion, strides, start, how);   // throws before anything changed
+  if (start == motion::TransitionStart::NextStride) {
+    pending_ = params;
+  } else {
+    pending_.reset();
+    blend_ = ParamsBlend{params_, params};
+  }
 }
 
 const JointCommand& Controller::update(double dt, const Measurement& m, const motion::Command& command) {
@@ -75,7 +81,11 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
   for (int leg = 0; leg < 4; ++leg) frames[leg] = model_.leg_frames(leg, m.q.segment<3>(3 * leg));
   const motion::MotionPlan& plan = motion_.update(dt, motion_input(m, frames), command);
   tick_.plan = plan;
-  if (blend_ && !motion_.clock().pending()) {
+  if (pending_ && !motion_.clock().pending()) {   // the clock started the transition
+    blend_ = ParamsBlend{params_, *pending_};
+    pending_.reset();
+  }
+  if (blend_) {
     // The gains follow the gait clock's transition, and are the target's once it ended.
     const ParamsBlend b = *blend_;
     const auto& clock = motion_.clock();

@@ -54,7 +54,10 @@ class Controller {
   const JointCommand& update(double dt, const Measurement& m, const motion::Command& command);
 
   // Live parameter changes (the GUI): effective from the next tick, no jump in the phase.
-  void set_gait(const gait::ApsParams& gait) { motion_.set_gait(gait); }
+  void set_gait(const gait::ApsParams& gait) {
+    motion_.set_gait(gait);
+    pending_.reset();
+  }
   void set_motion(const motion::MotionParams& motion) { motion_.set_motion(motion); }
   void set_params(const ControllerParams& params);
   // A gait transition while running (gait/transition.h): over `strides` fore cycles the
@@ -63,7 +66,8 @@ class Controller {
   // last two end their part of the blend). Throws std::invalid_argument and changes
   // nothing if a set is invalid.
   void begin_transition(const gait::ApsParams& gait, const motion::MotionParams& motion, const ControllerParams& params,
-                        double strides, motion::TransitionStart start = motion::TransitionStart::Now);
+                        double strides, motion::TransitionStart start = motion::TransitionStart::Now,
+                        gait::Rephase how = gait::Rephase::KeepLf);
 
   const ControllerParams& params() const { return params_; }
   const motion::MotionGenerator& motion_generator() const { return motion_; }
@@ -77,6 +81,7 @@ class Controller {
     ControllerParams from, to;
   };
   std::optional<ParamsBlend> blend_;   // during a transition
+  std::optional<ControllerParams> pending_;   // a transition's target until the clock starts it
   motion::MotionGenerator motion_;
   ContactStateMachine contact_;
   // The robot starts standing: a leg joins the gait at its first planned touch-down and

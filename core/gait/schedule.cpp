@@ -112,28 +112,30 @@ void accumulate(double& phase, std::int64_t& cycles, double delta) {
 void GaitClock::advance(double dt) {
   if (!(dt >= 0.0) || !std::isfinite(dt)) throw std::invalid_argument("GaitClock::advance: dt must be >= 0 and finite");
   time_s_ += dt;
-  const double fore = dt / aps_.cycle_fore_s;
   const std::int64_t cycles = fore_cycles_;
-  accumulate(fore_phase_, fore_cycles_, fore);
+  if (transition_)
+    advance_transition(dt);
+  else {
+    accumulate(fore_phase_, fore_cycles_, dt / aps_.cycle_fore_s);
+    accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
+  }
   if (pending_ && fore_cycles_ != cycles) {
-    // LF touched down during this tick: the hind clock still moves at the old rate for
-    // it, then the transition starts.
-    accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
+    // LF touched down during this tick: the transition starts from here (from the blend,
+    // if one was under way).
     const Pending p = *pending_;
-    begin_transition(p.target, p.strides);
-    return;
+    begin_transition(p.target, p.strides, p.how);
   }
-  if (!transition_) {
-    accumulate(hind_phase_, hind_cycles_, dt / aps_.cycle_hind_s);
-    return;
-  }
+}
+
+void GaitClock::advance_transition(double dt) {
   Transition& tr = *transition_;
-  // The share of this tick's fore cycles still inside the transition: the last tick
-  // steers only up to the transition's end, so the pair offset lands on the target.
-  double done = fore / tr.strides;
+  // This tick's share of the transition, in blended fore cycles; the last tick drifts
+  // only up to the transition's end, so that every leg lands on its new phase.
+  double done = dt / tr.blend_fore_s / tr.strides;
   const bool last = tr.progress + done >= 1.0;
   if (last) done = 1.0 - tr.progress;
-  accumulate(hind_phase_, hind_cycles_, dt / tr.blend_hind_s - tr.pair_shift * done);
+  accumulate(fore_phase_, fore_cycles_, dt / tr.blend_fore_s + tr.plan.fore_shift * done);
+  accumulate(hind_phase_, hind_cycles_, dt / tr.blend_hind_s + tr.plan.hind_shift * done);
   if (last) {
     aps_ = tr.to;
     transition_.reset();
@@ -144,14 +146,16 @@ void GaitClock::advance(double dt) {
 }
 
 void GaitClock::steer(Transition& tr) {
-  aps_ = blend_aps(tr.from, tr.to, tr.progress);
+  aps_ = blend_aps(tr.from, tr.to, tr.progress, tr.plan);
   aps_.lag_pair = wrap01(fore_phase_ - hind_phase_);
-  // The hind clock's own period: the blended D_h, plus the drift that moves the pair
-  // offset by pair_shift over the transition's strides. What the schedule (stance and
-  // swing durations, next touch-downs) of the hind legs runs on meanwhile.
+  // Each clock's own period: the blended D, plus the drift that re-phases the legs over
+  // the transition's strides. What the schedule (stance and swing durations, next
+  // touch-downs) runs on meanwhile.
+  tr.blend_fore_s = aps_.cycle_fore_s;
   tr.blend_hind_s = aps_.cycle_hind_s;
-  const double rate = 1.0 / aps_.cycle_hind_s - tr.pair_shift / (tr.strides * aps_.cycle_fore_s);
-  aps_.cycle_hind_s = std::clamp(1.0 / rate, 0.05, 60.0);
+  const double per_s = 1.0 / (tr.strides * tr.blend_fore_s);   // transition progress per second
+  aps_.cycle_fore_s = std::clamp(1.0 / (1.0 / tr.blend_fore_s + tr.plan.fore_shift * per_s), 0.05, 60.0);
+  aps_.cycle_hind_s = std::clamp(1.0 / (1.0 / tr.blend_hind_s + tr.plan.hind_shift * per_s), 0.05, 60.0);
 }
 
 void GaitClock::set_params(const ApsParams& aps) {
@@ -164,13 +168,13 @@ void GaitClock::set_params(const ApsParams& aps) {
   if (shift != 0.0) accumulate(hind_phase_, hind_cycles_, -shift);
 }
 
-void GaitClock::begin_transition_at_next_stride(const ApsParams& target, double strides) {
+void GaitClock::begin_transition_at_next_stride(const ApsParams& target, double strides, Rephase how) {
   throw_if_invalid(target);
   if (std::isnan(strides)) throw std::invalid_argument("GaitClock::begin_transition: strides is NaN");
-  pending_ = Pending{target, strides};
+  pending_ = Pending{target, strides, how};
 }
 
-void GaitClock::begin_transition(const ApsParams& target, double strides) {
+void GaitClock::begin_transition(const ApsParams& target, double strides, Rephase how) {
   throw_if_invalid(target);
   if (std::isnan(strides)) throw std::invalid_argument("GaitClock::begin_transition: strides is NaN");
   pending_.reset();
@@ -182,12 +186,13 @@ void GaitClock::begin_transition(const ApsParams& target, double strides) {
   strides = std::max(strides, 1.0);
   Transition tr;
   tr.from = aps_;
-  if (transition_) tr.from.cycle_hind_s = transition_->blend_hind_s;   // the blend, not its drift
+  if (transition_) {   // the blend, not its drifts
+    tr.from.cycle_fore_s = transition_->blend_fore_s;
+    tr.from.cycle_hind_s = transition_->blend_hind_s;
+  }
   tr.to = target;
   tr.strides = strides;
-  // The pair offset now, and where the target has it (its pair lag, in hind cycles).
-  const double offset = wrap01(fore_phase_ - hind_phase_);
-  tr.pair_shift = lag_difference(offset, wrap01(pair_offset_in_hind_cycles(target)));
+  tr.plan = plan_rephase(tr.from, wrap01(fore_phase_ - hind_phase_), target, how);
   transition_ = tr;
   steer(*transition_);
 }

@@ -18,6 +18,7 @@
 
 #include "gait/aps.h"
 #include "gait/legs.h"
+#include "gait/transition.h"
 
 namespace pronk::gait {
 
@@ -80,12 +81,13 @@ class GaitClock {
   // its cycle_hind_s the hind clock's period, re-phasing included. A new transition during
   // one starts from the blend. strides <= 0 is set_params(target); below 1 it is 1.
   // Throws std::invalid_argument (and changes nothing) if target is invalid or strides NaN.
-  void begin_transition(const ApsParams& target, double strides);
+  // `how`: which legs move to reach the new phases (gait/transition.h, Rephase).
+  void begin_transition(const ApsParams& target, double strides, Rephase how = Rephase::KeepLf);
   // The same, starting at the next LF touch-down (fore phase 0), so that a transition
   // always sets out from the same point of the gait wherever it was asked for. Until
   // then the clock runs on unchanged and pending() is true; set_params, reset and a
   // begin_transition drop the pending one.
-  void begin_transition_at_next_stride(const ApsParams& target, double strides);
+  void begin_transition_at_next_stride(const ApsParams& target, double strides, Rephase how = Rephase::KeepLf);
   bool pending() const { return pending_.has_value(); }
   bool in_transition() const { return transition_.has_value(); }
   // Fraction of the transition done, [0, 1); 1 when none is under way.
@@ -111,16 +113,19 @@ class GaitClock {
     ApsParams from, to;
     double strides = 1.0;
     double progress = 0.0;     // [0, 1)
-    double pair_shift = 0.0;   // cycles the pair offset moves over the whole transition
-    double blend_hind_s = 0.0; // the blended D_h before the drift that re-phases the pair
+    RephasePlan plan;          // the clocks' extra advance and the lags' changes over the whole transition
+    double blend_fore_s = 0.0; // the blended D_f and D_h before the drifts that re-phase the legs
+    double blend_hind_s = 0.0;
     bool operator==(const Transition&) const = default;
   };
-  // The blended parameters at tr.progress, with the hind period that re-phases the pair.
+  // The blended parameters at tr.progress, with the clock periods that re-phase the legs.
   void steer(Transition& tr);
+  void advance_transition(double dt);
 
   struct Pending {
     ApsParams target;
     double strides = 0.0;
+    Rephase how = Rephase::KeepLf;
     bool operator==(const Pending&) const = default;
   };
   ApsParams aps_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pronk::gait {
 
@@ -15,12 +16,39 @@ double lag_difference(double a, double b) {
   return d >= 0.5 - 1e-9 ? d - 1.0 : d;
 }
 
+RephasePlan plan_rephase(const ApsParams& from, double pair_offset, const ApsParams& to, Rephase how) {
+  // In hind cycles, the target's pair offset (its pair lag).
+  const double target_offset = wrap01(to.lag_pair * to.cycle_fore_s / to.cycle_hind_s);
+  RephasePlan plan;
+  plan.lag_fore_change = lag_difference(from.lag_fore, to.lag_fore);
+  plan.lag_hind_change = lag_difference(from.lag_hind, to.lag_hind);
+  const double pair_change = lag_difference(pair_offset, target_offset);
+  plan.hind_shift = -pair_change;   // KeepLf: the hind clock alone moves the pair
+  if (how == Rephase::KeepLf) return plan;
+  // The legs' shifts: LF f, RF f - a, LH h, RH h - b, with f - h = p (the pair change),
+  // each change taken one way round or the other. For given a, b, p the squares are least
+  // at f = (a + 2p + b) / 4; the ways round are tried in turn.
+  const RephasePlan shortest = plan;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k) {
+        const double a = shortest.lag_fore_change + i, b = shortest.lag_hind_change + j, p = pair_change + k;
+        const double f = (a + 2.0 * p + b) / 4.0, h = f - p;
+        const double cost = f * f + (f - a) * (f - a) + h * h + (h - b) * (h - b);
+        if (cost < best - 1e-12) {   // the first of equal ones: no dependence on rounding
+          best = cost;
+          plan = {f, h, a, b};
+        }
+      }
+  return plan;
+}
+
 namespace {
 double lerp(double a, double b, double s) { return a + s * (b - a); }
-double lerp_lag(double a, double b, double s) { return wrap01(a + s * lag_difference(a, b)); }
 }  // namespace
 
-ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress) {
+ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress, const RephasePlan& plan) {
   const double s = std::clamp(progress, 0.0, 1.0);
   if (s >= 1.0) return to;
   ApsParams a;
@@ -28,10 +56,14 @@ ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress)
   a.cycle_hind_s = lerp(from.cycle_hind_s, to.cycle_hind_s, s);
   a.duty_fore = lerp(from.duty_fore, to.duty_fore, s);
   a.duty_hind = lerp(from.duty_hind, to.duty_hind, s);
-  a.lag_fore = lerp_lag(from.lag_fore, to.lag_fore, s);
-  a.lag_hind = lerp_lag(from.lag_hind, to.lag_hind, s);
+  a.lag_fore = wrap01(from.lag_fore + s * plan.lag_fore_change);
+  a.lag_hind = wrap01(from.lag_hind + s * plan.lag_hind_change);
   a.lag_pair = from.lag_pair;   // the clock sets the pair lag it actually has
   return a;
+}
+
+ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress) {
+  return blend_aps(from, to, progress, plan_rephase(from, wrap01(from.lag_pair), to, Rephase::KeepLf));
 }
 
 }  // namespace pronk::gait

@@ -14,8 +14,34 @@ namespace pronk::gait {
 // is -0.5).
 double lag_difference(double a, double b);
 
-// The pattern a fraction `progress` in [0, 1] of the way from `from` to `to` (the pair lag
-// and the hind cycle excepted, which the clock steers): progress 1 gives `to` exactly.
+// How the four legs re-phase during a transition. A pattern fixes only the legs' phases
+// relative to each other, so a new one can be reached by moving them in many ways:
+//   KeepLf: LF keeps its rhythm; RF, LH and RH each take the shorter way to their new lag
+//           behind it (a tie of half a cycle goes backwards). The default.
+//   LeastMovement: the fore and hind clocks both drift, so that the four legs' phase
+//           shifts together are as small as they can be (least squares over the ways round).
+// Which is better depends on the pair of gaits: into the bound both run without a fall
+// and LeastMovement settles on the new diagram sooner; out of the bound into the walking
+// trot both fall in every roll-out so far (docs/results.md).
+enum class Rephase { KeepLf, LeastMovement };
+
+// The phase shifts (cycles) one transition makes: each clock's extra advance over the
+// whole blend (fore: LF's, hind: LH's) and the change of the fore and hind lags. The pair
+// offset (fore phase - hind phase) moves by fore_shift - hind_shift.
+struct RephasePlan {
+  double fore_shift = 0.0;
+  double hind_shift = 0.0;
+  double lag_fore_change = 0.0;
+  double lag_hind_change = 0.0;
+  bool operator==(const RephasePlan&) const = default;
+};
+// From the pattern `from` with the clocks' pair offset `pair_offset` now, to `to`.
+RephasePlan plan_rephase(const ApsParams& from, double pair_offset, const ApsParams& to, Rephase how);
+
+// The pattern a fraction `progress` in [0, 1] of the way from `from` to `to` along `plan`
+// (the pair lag, which the clocks' drift sets, stays from's): progress 1 gives `to` exactly.
+ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress, const RephasePlan& plan);
+// The same along plan_rephase(..., KeepLf).
 ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress);
 
 }  // namespace pronk::gait

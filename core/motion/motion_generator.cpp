@@ -51,7 +51,10 @@ MotionGenerator::MotionGenerator(const gait::ApsParams& gait, const MotionParams
 
 void MotionGenerator::reset() { started_ = false; }
 
-void MotionGenerator::set_gait(const gait::ApsParams& gait) { clock_.set_params(gait); }
+void MotionGenerator::set_gait(const gait::ApsParams& gait) {
+  clock_.set_params(gait);
+  pending_.reset();
+}
 
 void MotionGenerator::set_motion(const MotionParams& motion) {
   throw_if_invalid(motion);
@@ -62,19 +65,26 @@ void MotionGenerator::set_motion(const MotionParams& motion) {
 }
 
 void MotionGenerator::begin_transition(const gait::ApsParams& gait, const MotionParams& motion, double strides,
-                                       TransitionStart start) {
+                                       TransitionStart start, gait::Rephase how) {
   throw_if_invalid(motion);
   // Both throw before anything changed.
-  if (start == TransitionStart::NextStride)
-    clock_.begin_transition_at_next_stride(gait, strides);
-  else
-    clock_.begin_transition(gait, strides);
-  blend_ = MotionBlend{params_, motion};
+  if (start == TransitionStart::NextStride) {
+    clock_.begin_transition_at_next_stride(gait, strides, how);
+    pending_ = motion;
+  } else {
+    clock_.begin_transition(gait, strides, how);
+    pending_.reset();
+    blend_ = MotionBlend{params_, motion};
+  }
   follow_transition();
 }
 
 void MotionGenerator::follow_transition() {
-  if (!blend_ || clock_.pending()) return;
+  if (pending_ && !clock_.pending()) {   // the clock started the transition
+    blend_ = MotionBlend{params_, *pending_};
+    pending_.reset();
+  }
+  if (!blend_) return;
   const MotionBlend b = *blend_;
   if (clock_.in_transition()) {
     set_motion(param::blend(b.from, b.to, clock_.transition_progress()));

@@ -47,7 +47,7 @@ class MotionGenerator {
   // the last stride; from now, or from the next LF touch-down (GaitClock). Throws
   // std::invalid_argument and changes nothing if a set is invalid.
   void begin_transition(const gait::ApsParams& gait, const MotionParams& motion, double strides,
-                        TransitionStart start = TransitionStart::Now);
+                        TransitionStart start = TransitionStart::Now, gait::Rephase how = gait::Rephase::KeepLf);
 
   const gait::ApsParams& gait() const { return clock_.params(); }
   const MotionParams& motion() const { return params_; }
@@ -79,6 +79,7 @@ class MotionGenerator {
     MotionParams from, to;
   };
   std::optional<MotionBlend> blend_;
+  std::optional<MotionParams> pending_;   // a transition's target until the clock starts it
   LegGeometry geometry_;
   HipHeights hip_heights_;
   SwingHeightCurve swing_height_;

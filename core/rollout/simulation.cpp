@@ -128,7 +128,7 @@ void Simulation::begin_transition(const GaitChange& change) {
   target.command = change.command;
   checked(target);
   controller_.begin_transition(change.gait, change.motion, change.control, change.strides,
-                               motion::TransitionStart::NextStride);
+                               motion::TransitionStart::NextStride, change.rephase);
   // The speeds ramp from what is commanded now to the new gait's over the blend.
   const double now = profile_.at(std::max(0.0, gait_time_s() - command_origin_s_), setup_.gait.cycle_fore_s).forward_mps;
   profile_ = change.command;

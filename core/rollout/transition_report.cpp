@@ -67,6 +67,7 @@ std::vector<TransitionReport> transition_reports(const Setup& setup, const Rollo
     r.to = c.name;
     r.at_s = c.at_s;
     r.strides = c.strides;
+    r.rephase = c.rephase;
     r.planned = {c.gait.lag_fore, gait::wrap01(c.gait.lag_pair), c.gait.lag_hind};
     const double end = i + 1 < setup.changes.size() ? setup.changes[i + 1].at_s : metrics.seconds;
     r.strides_after = stride_lags(metrics.legs, c.gait, c.at_s, end);

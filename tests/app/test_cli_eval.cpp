@@ -148,6 +148,35 @@ TEST(CliEvalTransitions, WalkTrotPronkWithoutAFall) {
   }
 }
 
+// Walking trot -> bound at four moments, in both engines and both ways of re-phasing,
+// without a fall, reaching the bound's pattern. (Back out of the bound into the trot still
+// falls: docs/results.md.)
+TEST(CliEvalTransitions, TrotIntoTheBoundWithoutAFall) {
+  for (const char* engine : {"bullet", "mujoco"}) {
+    for (const char* how : {"", ":spread"}) {
+      for (int k : {0, 3, 6, 9}) {
+        const double to_bound = 4.0 + 0.37 * k;
+        char args[512];
+        std::snprintf(args, sizeof args, "eval --preset %s --then %s@%g%s --seconds %g --engine %s --json",
+                      preset("walking_trot").c_str(), preset("bound").c_str(), to_bound, how, to_bound + 6.0, engine);
+        const auto r = run_pronk(args);
+        if (r.status != 0 && r.err.find("MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        const std::string at = std::string(engine) + how + " k " + std::to_string(k);
+        EXPECT_FALSE(j["fell"].get<bool>()) << at << ": " << j["fall_reason"];
+        ASSERT_EQ(j["transitions"].size(), 1u);
+        EXPECT_EQ(j["transitions"][0]["rephase"], *how ? "spread" : "keep_lf");
+        // The bound's pattern is reached: some stride after the blend is on its diagram.
+        bool on_bound = false;
+        for (const auto& s : j["transitions"][0]["strides"])
+          on_bound |= !s["worst_error"].is_null() && s["worst_error"].get<double>() < 0.05;
+        EXPECT_TRUE(on_bound) << at;
+      }
+    }
+  }
+}
+
 // The --json report of walking trot -> pronk -> walking trot: every stride after a change,
 // in order, with its three lags against the new diagram, and the trot back on its own.
 TEST(CliEvalTransitions, ReportsEveryStrideAgainstTheNewDiagram) {
@@ -182,6 +211,7 @@ TEST(CliEvalTransitions, BadThenArgumentsAreOneLine) {
       {"--then /no/such.json@2", "/no/such.json"},
       {"--then " + std::string(PRONK_SOURCE_DIR) + "/presets/a1/trot.json@2", "robot 'a1'"},
       {"--then " + preset("pronk") + "@2 --blend 500", "--blend is 500"},
+      {"--then " + preset("pronk") + "@2:sideways", "'sideways' is not a way to re-phase"},
   };
   for (const auto& c : cases) {
     const auto r = run_pronk(base + c.args);

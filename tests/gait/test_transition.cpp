@@ -161,3 +161,52 @@ TEST(Transition, RetargetingAndSetParams) {
   EXPECT_FALSE(clock.in_transition());
   EXPECT_EQ(clock.params(), trot);
 }
+
+// Least movement: the plan reaches the same relative phases as KeepLf (the lags' changes
+// agree round the cycle, and the pair offset moves by fore - hind shift to the same
+// place) with no larger sum of squared leg shifts; on the bound -> trot change it moves
+// LF too, and the clock arrives with every leg where the trot has it.
+TEST(Transition, LeastMovementPlansSmallerShiftsToTheSamePhases) {
+  const ApsParams bound = [] {
+    ApsParams a = find_pattern("bound")->aps;
+    a.lag_pair = 0.27;
+    return a;
+  }();
+  const ApsParams trot = find_pattern("trot")->aps;
+  auto squares = [](const RephasePlan& p) {
+    const double f = p.fore_shift, h = p.hind_shift;
+    return f * f + (f - p.lag_fore_change) * (f - p.lag_fore_change) + h * h +
+           (h - p.lag_hind_change) * (h - p.lag_hind_change);
+  };
+  for (const auto& [from, to] : {std::pair{bound, trot}, std::pair{trot, bound}, std::pair{trot, find_pattern("pronk")->aps}}) {
+    const RephasePlan keep = plan_rephase(from, from.lag_pair, to, Rephase::KeepLf);
+    const RephasePlan least = plan_rephase(from, from.lag_pair, to, Rephase::LeastMovement);
+    EXPECT_EQ(keep.fore_shift, 0.0);
+    EXPECT_NEAR(phase_distance(wrap01(keep.lag_fore_change), wrap01(least.lag_fore_change)), 0.0, 1e-12);
+    EXPECT_NEAR(phase_distance(wrap01(keep.lag_hind_change), wrap01(least.lag_hind_change)), 0.0, 1e-12);
+    EXPECT_NEAR(phase_distance(wrap01(keep.fore_shift - keep.hind_shift), wrap01(least.fore_shift - least.hind_shift)),
+                0.0, 1e-12);
+    EXPECT_LE(squares(least), squares(keep) + 1e-12);
+  }
+  const RephasePlan least = plan_rephase(bound, bound.lag_pair, trot, Rephase::LeastMovement);
+  EXPECT_GT(std::abs(least.fore_shift), 0.05);   // LF moves as well
+  EXPECT_LT(squares(least), squares(plan_rephase(bound, bound.lag_pair, trot, Rephase::KeepLf)) - 0.05);
+
+  GaitClock clock(bound);
+  clock.advance(0.2);
+  const double fore_before = clock.fore_phase() + clock.fore_cycles();
+  clock.begin_transition(trot, 2.0, Rephase::LeastMovement);
+  double t = 0.0;
+  while (clock.in_transition()) {
+    clock.advance(kTick);
+    t += kTick;
+  }
+  EXPECT_EQ(clock.params(), trot);
+  EXPECT_NEAR(phase_distance(pair_offset(clock), 0.5), 0.0, 1e-9);
+  // LF's clock ran its blended cycles plus the planned shift (within one tick's drift).
+  const double fore_after = clock.fore_phase() + clock.fore_cycles();
+  EXPECT_NEAR(fore_after - fore_before, 2.0 + least.fore_shift, 2 * kTick / bound.cycle_fore_s);
+  // The schedule's legs are where the trot puts them relative to LF.
+  const GaitState g = clock.state();
+  EXPECT_NEAR(phase_distance(g.legs[LF].cycle_phase - g.legs[RF].cycle_phase, 0.5), 0.0, 1e-9);
+}
