@@ -37,21 +37,21 @@ struct EvalOptions {
   double blend_strides = 1.0;
 };
 
-// "--then PRESET@SECONDS[:spread]": the preset file, the gait time of the change and how
-// the legs re-phase (":spread": gait::Rephase::LeastMovement). Throws CommandError for a
-// malformed value or a preset that does not load.
+// "--then PRESET@SECONDS[:keep|:spread]": the preset file, the gait time of the change and
+// how the legs re-phase (gait::Rephase: ":spread", the default, LeastMovement; ":keep"
+// KeepLf). Throws CommandError for a malformed value or a preset that does not load.
 rollout::GaitChange parse_then(const std::string& arg, const preset::Preset& first, double strides) {
   const auto at = arg.rfind('@');
   if (at == std::string::npos || at == 0 || at + 1 == arg.size())
-    throw command::CommandError("--then " + arg + ": expected PRESET@SECONDS[:spread] (presets/bound.json@6)");
+    throw command::CommandError("--then " + arg + ": expected PRESET@SECONDS[:keep|:spread] (presets/bound.json@6)");
   const std::string path = arg.substr(0, at);
   std::string time = arg.substr(at + 1);
-  auto how = gait::Rephase::KeepLf;
+  auto how = gait::Rephase::LeastMovement;
   if (const auto colon = time.find(':'); colon != std::string::npos) {
     const std::string mode = time.substr(colon + 1);
-    if (mode != "spread")
-      throw command::CommandError("--then " + arg + ": '" + mode + "' is not a way to re-phase (expected :spread or nothing)");
-    how = gait::Rephase::LeastMovement;
+    if (mode != "spread" && mode != "keep")
+      throw command::CommandError("--then " + arg + ": '" + mode + "' is not a way to re-phase (expected :keep, :spread or nothing)");
+    how = mode == "keep" ? gait::Rephase::KeepLf : gait::Rephase::LeastMovement;
     time = time.substr(0, colon);
   }
   double t = 0.0;
@@ -81,7 +81,7 @@ rollout::GaitChange parse_then(const std::string& arg, const preset::Preset& fir
 void print_transitions(const std::vector<rollout::TransitionReport>& transitions) {
   for (const auto& t : transitions) {
     std::printf("\ntransition to %s at %.2f s, blended over %g strides%s; planned lags FL %.3f PL %.3f HL %.3f\n",
-                t.to.c_str(), t.at_s, t.strides, t.rephase == gait::Rephase::LeastMovement ? " (spread)" : "",
+                t.to.c_str(), t.at_s, t.strides, t.rephase == gait::Rephase::KeepLf ? " keeping LF's rhythm" : "",
                 t.planned[0], t.planned[1], t.planned[2]);
     if (t.settled_stride > 0)
       std::printf("           on the diagram (within %.2f cycle) from stride %d on\n", rollout::kLagTolerance,
@@ -261,7 +261,7 @@ void add_eval_command(CLI::App& app) {
   add_engine_option(cmd, opt->engine);
   cmd->add_option("--then", opt->then,
                   "Change the gait while running: PRESET@SECONDS (gait time), repeatable, in time order; "
-                  "PRESET@SECONDS:spread re-phases with the least movement of all four legs")
+                  "the legs re-phase with the least movement (PRESET@SECONDS:keep: LF keeps its rhythm)")
       ->take_all();
   cmd->add_option("--blend", opt->blend_strides, "Strides over which each --then change blends (default 1; 0: at once)");
   cmd->add_option("--trace", opt->trace, "Write a telemetry CSV, one row per control tick (docs/telemetry.md)");

@@ -350,8 +350,8 @@ bool GaitEditor::draw_fields(gait::ApsParams& aps) {
                       "strides from the next LF touch-down (the hind pair re-phases on its own cycle); 0: at once");
   ImGui::Checkbox("spread", &spread_);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("re-phase in a blend with the least movement of all four legs (both clocks drift) instead\n"
-                      "of keeping LF's rhythm (gait/transition.h)");
+    ImGui::SetTooltip("re-phase in a blend with the least movement of all four legs (both clocks drift; the hind\n"
+                      "pair only catches up unless the new gait walks); unticked, LF keeps its rhythm");
 
   // Built-in patterns, one click away.
   ImGui::Spacing();

@@ -37,8 +37,8 @@ class GaitEditor {
   // walking) blends in; 0: at once. The "blend" field beside the pattern buttons.
   double& blend_strides() { return blend_strides_; }
   double blend_strides() const { return blend_strides_; }
-  // How the legs re-phase in a blend (gait/transition.h): the "spread" box ticks
-  // LeastMovement, else LF keeps its rhythm.
+  // How the legs re-phase in a blend (gait/transition.h): the "spread" box (ticked by
+  // default) is LeastMovement, unticked LF keeps its rhythm.
   gait::Rephase rephase() const { return spread_ ? gait::Rephase::LeastMovement : gait::Rephase::KeepLf; }
   void set_rephase(gait::Rephase how) { spread_ = how == gait::Rephase::LeastMovement; }
   std::optional<DragTarget> drag_target() const;
@@ -80,7 +80,7 @@ class GaitEditor {
   double origin_ = 0.0;
   bool lock_cycles_ = true;
   double blend_strides_ = 1.0;
-  bool spread_ = false;
+  bool spread_ = true;
 };
 
 }  // namespace pronk::gui

@@ -25,6 +25,13 @@ RephasePlan plan_rephase(const ApsParams& from, double pair_offset, const ApsPar
   const double pair_change = lag_difference(pair_offset, target_offset);
   plan.hind_shift = -pair_change;   // KeepLf: the hind clock alone moves the pair
   if (how == Rephase::KeepLf) return plan;
+  // Into a gait with flight or two-leg support the hind pair only catches up with the fore
+  // pair (the long way round if need be): dropping back keeps the hind legs in stance while
+  // the body runs on, and the rear sinks (leaving the bound that way put a hind knee on the
+  // ground in every roll-out). Into a walk, whose three legs on the ground carry the body
+  // whatever the hind pair does, it takes the shorter way (the long way round tripped it).
+  const bool walk = std::min(to.duty_fore, to.duty_hind) >= kWalkDutyFactor;
+  const double pair_forward = pair_change > 1e-9 ? pair_change - 1.0 : pair_change;
   // The legs' shifts: LF f, RF f - a, LH h, RH h - b, with f - h = p (the pair change),
   // each change taken one way round or the other. For given a, b, p the squares are least
   // at f = (a + 2p + b) / 4; the ways round are tried in turn.
@@ -33,7 +40,9 @@ RephasePlan plan_rephase(const ApsParams& from, double pair_offset, const ApsPar
   for (int i = -1; i <= 1; ++i)
     for (int j = -1; j <= 1; ++j)
       for (int k = -1; k <= 1; ++k) {
-        const double a = shortest.lag_fore_change + i, b = shortest.lag_hind_change + j, p = pair_change + k;
+        const double a = shortest.lag_fore_change + i, b = shortest.lag_hind_change + j;
+        const double p = walk ? pair_change + k : pair_forward + std::min(k, 0);
+        if (!walk && k > 0) continue;
         const double f = (a + 2.0 * p + b) / 4.0, h = f - p;
         const double cost = f * f + (f - a) * (f - a) + h * h + (h - b) * (h - b);
         if (cost < best - 1e-12) {   // the first of equal ones: no dependence on rounding

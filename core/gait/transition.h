@@ -17,13 +17,18 @@ double lag_difference(double a, double b);
 // How the four legs re-phase during a transition. A pattern fixes only the legs' phases
 // relative to each other, so a new one can be reached by moving them in many ways:
 //   KeepLf: LF keeps its rhythm; RF, LH and RH each take the shorter way to their new lag
-//           behind it (a tie of half a cycle goes backwards). The default.
+//           behind it (a tie of half a cycle goes backwards).
 //   LeastMovement: the fore and hind clocks both drift, so that the four legs' phase
-//           shifts together are as small as they can be (least squares over the ways round).
-// Which is better depends on the pair of gaits: into the bound both run without a fall
-// and LeastMovement settles on the new diagram sooner; out of the bound into the walking
-// trot both fall in every roll-out so far (docs/results.md).
+//           shifts together are as small as they can be (least squares over the ways
+//           round), with one rule: unless the new gait walks, the hind pair only catches
+//           up with the fore pair (plan_rephase says why). What rollout::GaitChange, the
+//           CLI and the GUI use unless told otherwise.
+// Over 28 changes between the shipped gaits, 8 moments each in both engines, KeepLf fell
+// 30 times in 448 roll-outs and LeastMovement 8 (docs/results.md).
 enum class Rephase { KeepLf, LeastMovement };
+// A pattern whose legs are all in stance at least this share of their cycle walks: three
+// legs or more on the ground at every moment (Rephase::LeastMovement treats it apart).
+inline constexpr double kWalkDutyFactor = 0.75;
 
 // The phase shifts (cycles) one transition makes: each clock's extra advance over the
 // whole blend (fore: LF's, hind: LH's) and the change of the fore and hind lags. The pair

@@ -113,7 +113,7 @@ void visit_setup_fields(G& gait, M& motion, C& control, Cmd& command, Sim& simul
 struct GaitChange {
   double at_s = 0.0;
   double strides = 1.0;
-  gait::Rephase rephase = gait::Rephase::KeepLf;   // which legs move to the new phases
+  gait::Rephase rephase = gait::Rephase::LeastMovement;   // which legs move to the new phases
   std::string name;   // what reports call the new gait (its preset's name)
   gait::ApsParams gait;
   motion::MotionParams motion;

@@ -25,7 +25,7 @@ struct TransitionReport {
   std::string to;                    // GaitChange::name
   double at_s = 0.0;
   double strides = 0.0;              // of blending asked for
-  gait::Rephase rephase = gait::Rephase::KeepLf;
+  gait::Rephase rephase = gait::Rephase::LeastMovement;
   std::array<double, 3> planned{};   // the new diagram's FL, PL, HL
   std::vector<StrideLags> strides_after;   // every stride starting after at_s, up to the next change
   // 1-based index of the first stride from which every later one is within kLagTolerance;

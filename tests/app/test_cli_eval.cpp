@@ -148,30 +148,34 @@ TEST(CliEvalTransitions, WalkTrotPronkWithoutAFall) {
   }
 }
 
-// Walking trot -> bound at four moments, in both engines and both ways of re-phasing,
-// without a fall, reaching the bound's pattern. (Back out of the bound into the trot still
-// falls: docs/results.md.)
-TEST(CliEvalTransitions, TrotIntoTheBoundWithoutAFall) {
+// Walking trot -> bound and bound -> walking trot at four moments each, in both engines
+// and both ways of re-phasing into the bound, without a fall, reaching the new pattern.
+// Out of the bound the legs must spread (the default): keeping LF's rhythm falls every
+// time, and so does trot -> bound -> trot in Bullet in 4 of 12 roll-outs (docs/results.md).
+TEST(CliEvalTransitions, IntoAndOutOfTheBoundWithoutAFall) {
+  struct Change {
+    const char *from, *to, *how;
+  } changes[] = {{"walking_trot", "bound", ""}, {"walking_trot", "bound", ":keep"}, {"bound", "walking_trot", ""}};
   for (const char* engine : {"bullet", "mujoco"}) {
-    for (const char* how : {"", ":spread"}) {
+    for (const auto& c : changes) {
       for (int k : {0, 3, 6, 9}) {
-        const double to_bound = 4.0 + 0.37 * k;
+        const double at = 4.0 + 0.37 * k;
         char args[512];
         std::snprintf(args, sizeof args, "eval --preset %s --then %s@%g%s --seconds %g --engine %s --json",
-                      preset("walking_trot").c_str(), preset("bound").c_str(), to_bound, how, to_bound + 6.0, engine);
+                      preset(c.from).c_str(), preset(c.to).c_str(), at, c.how, at + 6.0, engine);
         const auto r = run_pronk(args);
         if (r.status != 0 && r.err.find("MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
         ASSERT_EQ(r.status, 0) << r.err;
         const auto j = nlohmann::json::parse(r.out);
-        const std::string at = std::string(engine) + how + " k " + std::to_string(k);
-        EXPECT_FALSE(j["fell"].get<bool>()) << at << ": " << j["fall_reason"];
+        const std::string where = std::string(engine) + " " + c.from + " -> " + c.to + c.how + " k " + std::to_string(k);
+        EXPECT_FALSE(j["fell"].get<bool>()) << where << ": " << j["fall_reason"];
         ASSERT_EQ(j["transitions"].size(), 1u);
-        EXPECT_EQ(j["transitions"][0]["rephase"], *how ? "spread" : "keep_lf");
-        // The bound's pattern is reached: some stride after the blend is on its diagram.
-        bool on_bound = false;
+        EXPECT_EQ(j["transitions"][0]["rephase"], *c.how ? "keep_lf" : "spread");
+        // The new pattern is reached: some stride after the blend is on its diagram.
+        bool arrived = false;
         for (const auto& s : j["transitions"][0]["strides"])
-          on_bound |= !s["worst_error"].is_null() && s["worst_error"].get<double>() < 0.05;
-        EXPECT_TRUE(on_bound) << at;
+          arrived |= !s["worst_error"].is_null() && s["worst_error"].get<double>() < 0.05;
+        EXPECT_TRUE(arrived) << where;
       }
     }
   }

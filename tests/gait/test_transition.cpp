@@ -164,21 +164,25 @@ TEST(Transition, RetargetingAndSetParams) {
 
 // Least movement: the plan reaches the same relative phases as KeepLf (the lags' changes
 // agree round the cycle, and the pair offset moves by fore - hind shift to the same
-// place) with no larger sum of squared leg shifts; on the bound -> trot change it moves
-// LF too, and the clock arrives with every leg where the trot has it.
-TEST(Transition, LeastMovementPlansSmallerShiftsToTheSamePhases) {
+// place). Into a walk it moves the legs no more than KeepLf; into a dynamic gait the hind
+// pair only catches up (pair offset change <= 0: fore - hind shift), the long way round
+// if need be. On bound -> trot LF moves too, and the clock arrives with every leg where
+// the trot has it.
+TEST(Transition, LeastMovementPlansSmallShiftsToTheSamePhases) {
   const ApsParams bound = [] {
     ApsParams a = find_pattern("bound")->aps;
     a.lag_pair = 0.27;
     return a;
   }();
   const ApsParams trot = find_pattern("trot")->aps;
+  const ApsParams walk = find_pattern("static_walk_lateral")->aps;   // duty 0.77, PL 0.75
   auto squares = [](const RephasePlan& p) {
     const double f = p.fore_shift, h = p.hind_shift;
     return f * f + (f - p.lag_fore_change) * (f - p.lag_fore_change) + h * h +
            (h - p.lag_hind_change) * (h - p.lag_hind_change);
   };
-  for (const auto& [from, to] : {std::pair{bound, trot}, std::pair{trot, bound}, std::pair{trot, find_pattern("pronk")->aps}}) {
+  for (const auto& [from, to] : {std::pair{bound, trot}, std::pair{trot, bound}, std::pair{trot, find_pattern("pronk")->aps},
+                                 std::pair{trot, walk}, std::pair{bound, walk}}) {
     const RephasePlan keep = plan_rephase(from, from.lag_pair, to, Rephase::KeepLf);
     const RephasePlan least = plan_rephase(from, from.lag_pair, to, Rephase::LeastMovement);
     EXPECT_EQ(keep.fore_shift, 0.0);
@@ -186,21 +190,25 @@ TEST(Transition, LeastMovementPlansSmallerShiftsToTheSamePhases) {
     EXPECT_NEAR(phase_distance(wrap01(keep.lag_hind_change), wrap01(least.lag_hind_change)), 0.0, 1e-12);
     EXPECT_NEAR(phase_distance(wrap01(keep.fore_shift - keep.hind_shift), wrap01(least.fore_shift - least.hind_shift)),
                 0.0, 1e-12);
-    EXPECT_LE(squares(least), squares(keep) + 1e-12);
+    const bool walks = std::min(to.duty_fore, to.duty_hind) >= kWalkDutyFactor;
+    if (walks)
+      EXPECT_LE(squares(least), squares(keep) + 1e-12);
+    else
+      EXPECT_LE(least.fore_shift - least.hind_shift, 1e-9);   // the hind pair catches up
   }
+  // Trot -> walk: the shorter way, the hind pair dropping back by a quarter.
+  const RephasePlan to_walk = plan_rephase(trot, trot.lag_pair, walk, Rephase::LeastMovement);
+  EXPECT_NEAR(to_walk.fore_shift - to_walk.hind_shift, 0.25, 1e-9);
+  // Bound -> trot: the long way, 0.77 forward instead of 0.23 back, spread over both clocks.
   const RephasePlan least = plan_rephase(bound, bound.lag_pair, trot, Rephase::LeastMovement);
+  EXPECT_NEAR(least.fore_shift - least.hind_shift, -0.77, 1e-9);
   EXPECT_GT(std::abs(least.fore_shift), 0.05);   // LF moves as well
-  EXPECT_LT(squares(least), squares(plan_rephase(bound, bound.lag_pair, trot, Rephase::KeepLf)) - 0.05);
 
   GaitClock clock(bound);
   clock.advance(0.2);
   const double fore_before = clock.fore_phase() + clock.fore_cycles();
   clock.begin_transition(trot, 2.0, Rephase::LeastMovement);
-  double t = 0.0;
-  while (clock.in_transition()) {
-    clock.advance(kTick);
-    t += kTick;
-  }
+  while (clock.in_transition()) clock.advance(kTick);
   EXPECT_EQ(clock.params(), trot);
   EXPECT_NEAR(phase_distance(pair_offset(clock), 0.5), 0.0, 1e-9);
   // LF's clock ran its blended cycles plus the planned shift (within one tick's drift).
