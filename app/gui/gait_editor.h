@@ -40,7 +40,6 @@ class GaitEditor {
   // How the legs re-phase in a blend (gait/transition.h): the "spread" box (ticked by
   // default) is LeastMovement, unticked LF keeps its rhythm.
   gait::Rephase rephase() const { return spread_ ? gait::Rephase::LeastMovement : gait::Rephase::KeepLf; }
-  void set_rephase(gait::Rephase how) { spread_ = how == gait::Rephase::LeastMovement; }
   std::optional<DragTarget> drag_target() const;
 
   // The geometry of the last draw, in screen pixels, for the tests' mouse.

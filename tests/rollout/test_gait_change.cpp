@@ -1,0 +1,71 @@
+// A gait change inside a Simulation (issue 12): it waits for the next LF touch-down, the
+// command ramps from the speed of that moment to the new preset's over the blend, setup()
+// is the new preset's afterwards, and reset() goes back to the setup as it was given.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "command/eval.h"
+#include "preset/preset.h"
+#include "rollout/simulation.h"
+
+using namespace pronk;
+
+namespace {
+
+preset::Preset load(const char* name) {
+  return preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / (std::string(name) + ".json"));
+}
+
+}  // namespace
+
+TEST(GaitChange, StartsAtTheNextStrideAndRampsTheCommand) {
+  const model::RobotModel robot = model::RobotModel::load_default();
+  const preset::Preset trot = load("walking_trot"), pronk = load("pronk");
+  rollout::Setup setup = trot.setup();
+  const double at = 4.1;
+  setup.changes = {command::gait_change_to(pronk, "pronk", at, 1.0)};
+  rollout::Simulation sim(robot, setup);
+  while (sim.gait_time_s() < at - 0.01) sim.step();
+  const double before = sim.command().forward_mps;   // the trot's ramp is over: 0.25
+  EXPECT_NEAR(before, trot.command.forward_end_mps, 1e-9);
+  const gait::GaitClock& clock = sim.controller().motion_generator().clock();
+  // The change is asked for, and waits for LF's touch-down.
+  while (sim.gait_time_s() < at + 0.005) sim.step();
+  EXPECT_TRUE(sim.setup().gait == pronk.setup().gait);
+  EXPECT_TRUE(clock.pending() || clock.in_transition());
+  EXPECT_NEAR(sim.command_origin_s(), at, 0.01);
+  EXPECT_NEAR(sim.command_profile().forward_start_mps, before, 1e-9);
+  EXPECT_EQ(sim.command_profile().forward_end_mps, pronk.command.forward_end_mps);
+  // The walking trot's LF touches down every 0.8 s from t = 0: the blend starts at 4.8 s.
+  bool started = false;
+  double start_s = 0.0;
+  while (sim.gait_time_s() < 6.0) {
+    sim.step();
+    if (!started && clock.in_transition()) {
+      started = true;
+      start_s = sim.gait_time_s();
+    }
+  }
+  ASSERT_TRUE(started);
+  EXPECT_NEAR(start_s, 4.8, 0.01);
+  // Ramp over one stride of the new gait: the command is between the two speeds on the
+  // way and the pronk's after.
+  bool between = false;
+  while (clock.in_transition()) {
+    sim.step();
+    const double v = sim.command().forward_mps;
+    between |= v < before - 0.02 && v > pronk.command.forward_end_mps + 0.02;
+  }
+  EXPECT_TRUE(between);
+  while (sim.gait_time_s() < 8.0) sim.step();
+  EXPECT_NEAR(sim.command().forward_mps, pronk.command.forward_end_mps, 1e-9);
+  EXPECT_FALSE(sim.fall().fell) << sim.fall().reason;
+  EXPECT_TRUE(clock.params() == pronk.setup().gait);
+  // reset(): the walking trot again, with its own command.
+  sim.reset();
+  EXPECT_TRUE(sim.setup().gait == trot.setup().gait);
+  EXPECT_EQ(sim.command_origin_s(), 0.0);
+  EXPECT_TRUE(sim.command_profile() == trot.command);
+  EXPECT_TRUE(sim.controller().motion_generator().clock().params() == trot.setup().gait);
+}
