@@ -24,7 +24,7 @@ double lag_difference(double a, double b);
 //           up with the fore pair (plan_rephase says why). What rollout::GaitChange, the
 //           CLI and the GUI use unless told otherwise.
 // Over 28 changes between the shipped gaits, 8 moments each in both engines, KeepLf fell
-// 30 times in 448 roll-outs and LeastMovement 8 (docs/results.md).
+// 28 times in 448 roll-outs and LeastMovement 9 (docs/results.md).
 enum class Rephase { KeepLf, LeastMovement };
 // A pattern whose legs are all in stance at least this share of their cycle walks: three
 // legs or more on the ground at every moment (Rephase::LeastMovement treats it apart).

@@ -129,12 +129,15 @@ void Simulation::begin_transition(const GaitChange& change) {
   checked(target);
   controller_.begin_transition(change.gait, change.motion, change.control, change.strides,
                                motion::TransitionStart::NextStride, change.rephase);
-  // The speeds ramp from what is commanded now to the new gait's over the blend.
+  // The speeds ramp from what is commanded now to the new gait's over the blend, which
+  // begins at the next LF touch-down: until then the command holds.
+  const gait::GaitClock& clock = controller_.motion_generator().clock();
+  const double to_next_stride = (1.0 - clock.fore_phase()) * clock.params().cycle_fore_s;
   const double now = profile_.at(std::max(0.0, gait_time_s() - command_origin_s_), setup_.gait.cycle_fore_s).forward_mps;
   profile_ = change.command;
   profile_.forward_start_mps = now;
   profile_.ramp_strides = change.strides;
-  command_origin_s_ = std::max(0.0, gait_time_s());
+  command_origin_s_ = std::max(0.0, gait_time_s()) + to_next_stride;
   setup_ = target;
 }
 

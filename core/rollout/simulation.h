@@ -57,7 +57,8 @@ class Simulation {
   // these by themselves at their times, the GUI when a preset or pattern is picked.
   // Throws std::invalid_argument for an invalid change.
   void begin_transition(const GaitChange& change);
-  // The command profile in effect and the gait time it began (0, or the last change).
+  // The command profile in effect and the gait time it begins (0, or the LF touch-down at
+  // which the last change's blend begins; before that the command holds).
   const CommandProfile& command_profile() const { return profile_; }
   double command_origin_s() const { return command_origin_s_; }
   // Overrides the command profile (GUI sliders); nullopt returns to the profile.

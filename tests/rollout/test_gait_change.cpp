@@ -34,31 +34,27 @@ TEST(GaitChange, StartsAtTheNextStrideAndRampsTheCommand) {
   while (sim.gait_time_s() < at + 0.005) sim.step();
   EXPECT_TRUE(sim.setup().gait == pronk.setup().gait);
   EXPECT_TRUE(clock.pending() || clock.in_transition());
-  EXPECT_NEAR(sim.command_origin_s(), at, 0.01);
+  EXPECT_NEAR(sim.command_origin_s(), 4.8, 0.01);   // the next LF touch-down (below)
+  EXPECT_NEAR(sim.command().forward_mps, before, 1e-9);   // held until then
   EXPECT_NEAR(sim.command_profile().forward_start_mps, before, 1e-9);
   EXPECT_EQ(sim.command_profile().forward_end_mps, pronk.command.forward_end_mps);
   // The walking trot's LF touches down every 0.8 s from t = 0: the blend starts at 4.8 s.
-  bool started = false;
+  // The command ramps over one stride of the new gait with the blend: between the two
+  // speeds while it runs, the pronk's after.
+  bool started = false, between = false;
   double start_s = 0.0;
-  while (sim.gait_time_s() < 6.0) {
+  while (sim.gait_time_s() < 8.0) {
     sim.step();
     if (!started && clock.in_transition()) {
       started = true;
       start_s = sim.gait_time_s();
     }
+    const double v = sim.command().forward_mps;
+    if (clock.in_transition()) between |= v < before - 0.02 && v > pronk.command.forward_end_mps + 0.02;
   }
   ASSERT_TRUE(started);
   EXPECT_NEAR(start_s, 4.8, 0.01);
-  // Ramp over one stride of the new gait: the command is between the two speeds on the
-  // way and the pronk's after.
-  bool between = false;
-  while (clock.in_transition()) {
-    sim.step();
-    const double v = sim.command().forward_mps;
-    between |= v < before - 0.02 && v > pronk.command.forward_end_mps + 0.02;
-  }
   EXPECT_TRUE(between);
-  while (sim.gait_time_s() < 8.0) sim.step();
   EXPECT_NEAR(sim.command().forward_mps, pronk.command.forward_end_mps, 1e-9);
   EXPECT_FALSE(sim.fall().fell) << sim.fall().reason;
   EXPECT_TRUE(clock.params() == pronk.setup().gait);
