@@ -98,7 +98,8 @@ void print_transitions(const std::vector<rollout::TransitionReport>& transitions
 }
 
 void print_text(const std::string& source, const model::RobotModel& robot, const preset::Preset& p, const rollout::RolloutMetrics& m,
-                const optimize::CostBreakdown& cost, const std::vector<std::string>& limits) {
+                const optimize::CostBreakdown& cost, const std::vector<std::string>& limits,
+                const std::vector<std::string>& gaits_seen) {
   std::printf("preset     %s (%s)\n", source.c_str(), std::string(gait::class_name(gait::classify(p.gait))).c_str());
   if (p.description.find("simulation only") != std::string::npos)
     std::printf("note       simulation only: %s\n", p.description.c_str());
@@ -120,6 +121,9 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
   std::printf("estimator  velocity error %.3f m/s RMS; at the end position drift %.3f m, height %+.3f m, heading %+.3f rad\n",
               m.estimate_velocity_rms_mps, m.estimate_position_drift_m, m.estimate_height_error_m,
               m.estimate_heading_error_rad);
+  std::string seen;
+  for (const auto& g : gaits_seen) seen += (seen.empty() ? "" : " -> ") + g;
+  std::printf("gaits      %s (the classes the measured footfalls ran, in order)\n", seen.empty() ? "none measured" : seen.c_str());
   std::printf("transport  cost of transport %.3f (positive work / (m g distance))\n", m.cost_of_transport);
   std::printf("\n%-4s %12s %10s %14s %10s %8s\n", "leg", "duty factor", "(planned)", "touch-down lag", "(planned)",
               "steps");
@@ -242,7 +246,7 @@ int run_eval(const EvalOptions& opt) {
     std::cout << command::eval_json(ev).dump(2) << "\n";
   else
   {
-    print_text(opt.preset, robot, p, ev.metrics, ev.cost, ev.limits);
+    print_text(opt.preset, robot, p, ev.metrics, ev.cost, ev.limits, ev.gait_classes_seen);
     print_transitions(ev.transitions);
   }
   return 0;

@@ -39,7 +39,7 @@ py::tuple rollout(const py::handle& preset_or_path, double seconds, const std::s
   command::apply_engine(engine, p.preset);
   const model::RobotModel model = robot_of(p, robot);
   rollout::TraceRecorder recorder;
-  command::EvalRequest request{seconds, noise, {}};
+  command::EvalRequest request{seconds, noise, {}, {}};
   if (trace) request.on_step = [&recorder](const rollout::Simulation& s) { recorder.record(s); };
   command::Evaluation e;
   {

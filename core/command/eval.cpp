@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rollout/gait_classes.h"
 #include "rollout/robot_limits.h"
 
 namespace pronk::command {
@@ -56,6 +57,7 @@ Evaluation evaluate(const model::RobotModel& robot, const preset::Preset& preset
   e.limits = rollout::exceeded_limits(robot, e.metrics);
   e.simulation_only = preset.description.find("simulation only") != std::string::npos;
   e.transitions = rollout::transition_reports(setup, e.metrics);
+  e.gait_classes_seen = rollout::gait_classes_seen(e.metrics);
   return e;
 }
 
@@ -101,6 +103,7 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
   j["controller_clamp_joint_s"] = m.effort.clamped_time_s;
   j["hardware_limit_joint_s"] = m.effort.hardware_limited_time_s;
   j["mean_stride_s"] = m.mean_stride_s;
+  j["gait_classes_seen"] = e.gait_classes_seen;
   j["limits_exceeded"] = e.limits;
   j["cost"] = {{"total", e.cost.total}, {"terms", e.cost.terms}};
   j["real_time_factor"] = m.real_time_factor;

@@ -39,6 +39,8 @@ struct Evaluation {
   std::vector<std::string> limits;     // the robot limits the roll-out exceeded
   bool simulation_only = false;        // the preset says it needs more than the robot has
   std::vector<rollout::TransitionReport> transitions;   // one per change of the request
+  // The gait classes the measured footfalls passed through, in order (rollout/gait_classes.h).
+  std::vector<std::string> gait_classes_seen;
 };
 
 // Checks the request, then rolls the preset out.

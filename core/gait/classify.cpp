@@ -21,7 +21,7 @@ GaitClass classify(const ApsParams& a, double tol) {
   if (!a.steady()) return GaitClass::Other;
   const auto near = [tol](double lag, double value) { return lag_distance(lag, value) <= tol; };
   if (is_symmetrical(a, tol)) {
-    if (near(a.lag_pair, 0.5)) return GaitClass::Trot;
+    if (near(a.lag_pair, 0.5)) return gait_figures(a).flight_fraction > 0.0 ? GaitClass::FlyingTrot : GaitClass::Trot;
     if (near(a.lag_pair, 0.0)) return GaitClass::Pace;
     if (gait_figures(a).min_legs_in_stance < 3) return GaitClass::Other;
     return wrap01(a.lag_pair) > 0.5 ? GaitClass::StaticWalkLateral : GaitClass::StaticWalkDiagonal;
@@ -44,6 +44,7 @@ std::string_view class_name(GaitClass c) {
     case GaitClass::StaticWalkLateral: return "static_walk_lateral";
     case GaitClass::StaticWalkDiagonal: return "static_walk_diagonal";
     case GaitClass::Trot: return "trot";
+    case GaitClass::FlyingTrot: return "flying_trot";
     case GaitClass::Pace: return "pace";
     case GaitClass::Pronk: return "pronk";
     case GaitClass::Bound: return "bound";
@@ -61,6 +62,7 @@ std::string_view class_label(GaitClass c) {
     case GaitClass::StaticWalkLateral: return "static walk (lateral sequence)";
     case GaitClass::StaticWalkDiagonal: return "static walk (diagonal sequence)";
     case GaitClass::Trot: return "trot";
+    case GaitClass::FlyingTrot: return "flying trot";
     case GaitClass::Pace: return "pace";
     case GaitClass::Pronk: return "pronk";
     case GaitClass::Bound: return "bound";

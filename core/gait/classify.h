@@ -13,6 +13,8 @@
 //   gallop; one below and one above is the rotary gallop (the sequence goes around the
 //   body). The paper's "both smaller than 50 %" covers the transverse case.
 // - The half bound has one pair in phase (FL or HL = 0) and the other not.
+// - A trot with a planned flight phase (no leg in stance at some moment) is the flying
+//   trot: the paper's running trot, which the atlas ranks apart from the trot.
 // Lags count as equal to a defining value within `tolerance` cycles, so optimized values a
 // hair off 50 % still read as a trot. Unsteady patterns (D_h != D_f) are "other".
 #include <string_view>
@@ -26,6 +28,7 @@ enum class GaitClass {
   StaticWalkLateral,
   StaticWalkDiagonal,
   Trot,
+  FlyingTrot,   // a trot with flight phases
   Pace,
   Pronk,
   Bound,

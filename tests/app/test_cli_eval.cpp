@@ -144,6 +144,8 @@ TEST(CliEvalTransitions, WalkTrotPronkWithoutAFall) {
         EXPECT_LT(strides[k]["worst_error"].get<double>(), mujoco ? 0.06 : 0.05) << at << " stride " << k + 1;
       ASSERT_FALSE(pronk["settled_stride"].is_null()) << at;
       EXPECT_LE(pronk["settled_stride"].get<int>(), 4) << at;
+      // The classes the measured footfalls ran, in order (issue 12 item 6).
+      EXPECT_EQ(j["gait_classes_seen"], nlohmann::json::parse(R"(["static_walk_lateral", "trot", "pronk"])")) << at;
     }
   }
 }

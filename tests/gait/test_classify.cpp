@@ -34,7 +34,7 @@ TEST(Classify, EveryBuiltinPatternIsItsGait) {
       {"static_walk_lateral", GaitClass::StaticWalkLateral},
       {"static_walk_diagonal", GaitClass::StaticWalkDiagonal},
       {"trot", GaitClass::Trot},
-      {"flying_trot", GaitClass::Trot},
+      {"flying_trot", GaitClass::FlyingTrot},
       {"pace", GaitClass::Pace},
       {"pronk", GaitClass::Pronk},
       {"bound", GaitClass::Bound},
@@ -51,7 +51,7 @@ TEST(Classify, EveryBuiltinPatternIsItsGait) {
   // Every class but "other" has a built-in pattern.
   std::map<GaitClass, int> seen;
   for (const auto& p : builtin_patterns()) ++seen[classify(p.aps)];
-  EXPECT_EQ(seen.size(), 10u);
+  EXPECT_EQ(seen.size(), 11u);
 }
 
 TEST(Classify, SymmetryAndNames) {

@@ -82,7 +82,7 @@ TEST(CliGait, BuiltinPatternsAndWrappedBars) {
   Result r = run_cli("gait --pattern flying_trot --json");
   ASSERT_EQ(r.status, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["class"], "trot");
+  EXPECT_EQ(j["class"], "flying_trot");
   EXPECT_NEAR(j["flight_fraction"].get<double>(), 0.4, 1e-12);
   r = run_cli("gait --pattern static_walk_lateral --json");
   ASSERT_EQ(r.status, 0) << r.err;
