@@ -72,6 +72,10 @@ rollout::GaitChange parse_then(const std::string& arg, const preset::Preset& fir
     throw command::CommandError("--then " + arg + ": that preset is for robot '" +
                                 (target.robot.empty() ? "starleth" : target.robot) + "', the first for '" +
                                 (first.robot.empty() ? "starleth" : first.robot) + "'");
+  if (!target.family.empty())
+    throw command::CommandError("--then " + arg + ": that preset is an automatic gait (a family), expected a preset of one gait");
+  if (!first.family.empty())
+    throw command::CommandError("--then " + arg + ": the first preset is an automatic gait, which picks its gaits by speed");
   const std::string name = target.name.empty() ? std::filesystem::path(path).stem().string() : target.name;
   rollout::GaitChange change = command::gait_change_to(target, name, t, strides);
   change.rephase = how;
@@ -100,7 +104,14 @@ void print_transitions(const std::vector<rollout::TransitionReport>& transitions
 void print_text(const std::string& source, const model::RobotModel& robot, const preset::Preset& p, const rollout::RolloutMetrics& m,
                 const optimize::CostBreakdown& cost, const std::vector<std::string>& limits,
                 const std::vector<std::string>& gaits_seen) {
-  std::printf("preset     %s (%s)\n", source.c_str(), std::string(gait::class_name(gait::classify(p.gait))).c_str());
+  if (p.family.empty()) {
+    std::printf("preset     %s (%s)\n", source.c_str(), std::string(gait::class_name(gait::classify(p.gait))).c_str());
+  } else {
+    std::string members;
+    for (const auto& m : p.family.members)
+      members += (members.empty() ? "" : ", ") + m.name + " " + std::to_string(m.speed_mps).substr(0, 4) + " m/s";
+    std::printf("preset     %s (automatic gait: %s)\n", source.c_str(), members.c_str());
+  }
   if (p.description.find("simulation only") != std::string::npos)
     std::printf("note       simulation only: %s\n", p.description.c_str());
   if (m.fell)

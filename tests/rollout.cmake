@@ -9,4 +9,5 @@ pronk_add_test(test_metrics UNIT SOURCES rollout/test_metrics.cpp LIBS pronk_rol
 pronk_add_test(test_trace SOURCES rollout/test_trace.cpp LIBS pronk_rollout pronk_preset pronk_io)
 pronk_add_test(test_transition_report UNIT SOURCES rollout/test_transition_report.cpp LIBS pronk_rollout)
 pronk_add_test(test_gait_classes UNIT SOURCES rollout/test_gait_classes.cpp LIBS pronk_rollout)
+pronk_add_test(test_gait_family UNIT SOURCES rollout/test_gait_family.cpp LIBS pronk_rollout)
 pronk_add_test(test_gait_change SOURCES rollout/test_gait_change.cpp LIBS pronk_rollout pronk_preset pronk_command)

@@ -176,8 +176,10 @@ void GuiApp::sync_live_setup() {
     // The physics engine cannot change live: the robot restarts in the new one (an undo
     // of the engine switch, a preset of the other engine, a preview).
     const bool new_engine = target->simulation.engine != applied_.simulation.engine;
+    // An automatic gait (a family) is installed, not blended into: it picks its gaits itself.
     const bool blend = gait_editor_.blend_strides() > 0 && !(target->gait == applied_.gait) &&
-                       target->simulation == applied_.simulation && live_->sim().walking() && !live_->fell();
+                       target->simulation == applied_.simulation && target->family.empty() && applied_.family.empty() &&
+                       live_->sim().walking() && !live_->fell();
     if (blend) {
       rollout::GaitChange change;
       change.strides = gait_editor_.blend_strides();

@@ -49,6 +49,13 @@ void GuiApp::draw_sim_window() {
   // Command: the preset's profile, or the sliders.
   ImGui::Separator();
   ImGui::TextDisabled("Command");
+  if (const auto& family = live_->sim().setup().family; !family.empty()) {
+    // The automatic gait: the forward speed (the profile's or the slider's) picks the gait.
+    const std::string text = "automatic gait: " + live_->sim().family_member() + " (of " +
+                             std::to_string(family.members.size()) + " presets, by speed)";
+    ImGui::TextUnformatted(text.c_str());
+    note_text("sim.auto_gait", text);
+  }
   bool manual = command_override_.has_value();
   if (ImGui::Checkbox("sliders instead of the preset's profile", &manual)) {
     if (manual) command_sliders_ = live_->sim().command();

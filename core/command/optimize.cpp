@@ -32,6 +32,8 @@ optimize::FreeParam parse_free(const std::string& arg, const optimize::ParamSpac
 
 optimize::OptimizationSettings optimize_settings(const preset::Preset& start, const std::string& preset_name,
                                                  const OptimizeRequest& request) {
+  if (!start.family.empty())
+    throw CommandError(preset_name + " is an automatic gait (a family of presets): optimize its members, one gait each");
   optimize::OptimizationSettings settings = start.optimization;
   if (!request.free.empty()) {
     const optimize::ParamSpace space(start.setup());

@@ -66,10 +66,24 @@ void write_setup(WireWriter& w, const rollout::Setup& s) {
   w.u64(s.motion.hip_height_fore_knots.size());
   w.u64(s.motion.hip_height_hind_knots.size());
   w.u64(static_cast<std::uint64_t>(s.simulation.engine));   // not among the scalars
+  // Nor is the command's speed schedule. Gait changes and families are whole parameter
+  // sets the optimizer never varies: a farm batch has none, and must not lose one.
+  if (!s.changes.empty() || !s.family.empty())
+    throw WireError("a setup with gait changes or a gait family does not go to the farm");
+  w.u64(s.command.schedule.size());
+  for (const auto& k : s.command.schedule) {
+    w.f64(k.t_s);
+    w.f64(k.forward_mps);
+  }
   std::vector<double> values;
   s.visit([&](std::string_view, const auto& v, const param::Range&) { values.push_back(v); });
   w.f64s(values);
 }
+
+namespace {
+// A speed schedule is a handful of knots; a damaged count must not allocate gigabytes.
+constexpr std::uint64_t kMaxScheduleKnots = 100000;
+}  // namespace
 
 rollout::Setup read_setup(WireReader& r) {
   rollout::Setup s;
@@ -80,6 +94,12 @@ rollout::Setup read_setup(WireReader& r) {
   const std::uint64_t engine = r.u64();
   if (engine > static_cast<std::uint64_t>(sim::EngineKind::MuJoCo)) throw WireError("a farm message holds a damaged setup");
   s.simulation.engine = static_cast<sim::EngineKind>(engine);
+  const std::uint64_t knots = r.u64();
+  if (knots > kMaxScheduleKnots) throw WireError("a farm message holds a damaged setup");
+  for (std::uint64_t i = 0; i < knots && !r.at_end(); ++i) {
+    const double t = r.f64();
+    s.command.schedule.push_back({t, r.f64()});
+  }
   const std::vector<double> values = r.f64s();
   std::size_t i = 0;
   s.visit([&](std::string_view, auto& v, const param::Range&) {

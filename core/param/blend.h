@@ -11,13 +11,18 @@
 namespace pronk::param {
 
 // a + s (b - a) for every scalar; s = 0 gives a and s = 1 gives b exactly. Both ends are
-// valid parameter sets and every range is an interval, so the blend is valid too.
+// valid parameter sets and every range is an interval, so the blend is valid too. Sets of
+// different shapes (hip height curves with other numbers of knots) have no scalar-by-
+// scalar blend: they switch half way.
 template <class P>
 P blend(const P& a, const P& b, double s) {
   if (s <= 0.0) return a;
   if (s >= 1.0) return b;
   std::vector<double> to;
   b.visit([&to](std::string_view, const double& v, const Range&) { to.push_back(v); });
+  std::size_t count = 0;
+  a.visit([&count](std::string_view, const double&, const Range&) { ++count; });
+  if (count != to.size()) return s < 0.5 ? a : b;
   P out = a;
   std::size_t i = 0;
   out.visit([&](std::string_view, double& v, const Range&) {

@@ -5,6 +5,7 @@ add_library(pronk_preset STATIC
   sections.cpp
   json_fields.cpp
   optimization_section.cpp
+  family_section.cpp
   scale.cpp
 )
 target_include_directories(pronk_preset PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -13,6 +13,7 @@
 #include "io/json_depth.h"
 #include "io/one_line.h"
 #include "io/read_file.h"
+#include "preset/family_section.h"
 #include "preset/optimization_section.h"
 #include "preset/sections.h"
 
@@ -72,7 +73,10 @@ void read_text_field(const Json& root, const char* key, std::string& out, std::v
     errors.push_back({key, std::string(key) + " is " + detail::describe_type(*it) + ", expected a string"});
 }
 
-Preset from_json(const Json& root, const std::string& source) {
+Preset load_impl(const std::filesystem::path& path, bool member);
+
+// `member`: the file is read as a family's member, which must be one gait.
+Preset from_json(const Json& root, const std::string& source, const std::filesystem::path& base_dir, bool member) {
   if (!root.is_object()) fail(source, "the file is " + detail::describe_type(root) + ", expected a JSON object");
   const auto schema = root.find("schema");
   if (schema == root.end()) fail(source, "schema is missing, expected \"schema\": " + std::to_string(kSchemaVersion), "schema");
@@ -91,7 +95,7 @@ Preset from_json(const Json& root, const std::string& source) {
     const auto it = root.find(s.key);
     if (it != root.end())
       s.read(*it, p, errors);
-    else if (s.required)
+    else if (s.required && !root.contains("family"))   // a family's members have the gait
       errors.push_back({s.key, std::string(s.key) + " is missing, expected the \"" + s.key + "\" section"});
   }
   for (auto it = root.begin(); it != root.end(); ++it) {
@@ -99,7 +103,13 @@ Preset from_json(const Json& root, const std::string& source) {
     for (const Section& s : sections()) known |= it.key() == s.key;
     if (!known) errors.push_back({it.key(), it.key() + " is not a known field"});
   }
-  for (auto& e : p.validate()) errors.push_back(std::move(e));
+  if (member && root.contains("family"))
+    fail(source, "family: the file is a family itself, expected a preset of one gait as a family's member", "family");
+  if (errors.empty())
+    resolve_family(p, base_dir, root.contains("gait") || root.contains("motion") || root.contains("control"),
+                   [](const std::filesystem::path& m) { return load_impl(m, true); }, errors);
+  if (errors.empty())
+    for (auto& e : p.validate()) errors.push_back(std::move(e));
   if (!errors.empty()) throw PresetError(source, std::move(errors));
   return p;
 }
@@ -126,7 +136,8 @@ PresetError::PresetError(std::string source, std::vector<param::FieldError> erro
       source_(std::move(source)),
       errors_(std::move(errors)) {}
 
-Preset parse(std::string_view text, const std::string& source) {
+namespace {
+Preset parse_impl(std::string_view text, const std::string& source, const std::filesystem::path& base_dir, bool member) {
   if (io::json_nesting_depth(text) > io::kMaxJsonDepth)
     fail(source, "arrays and objects nest deeper than " + std::to_string(io::kMaxJsonDepth) +
                      " levels: not a preset (its sections nest 4 levels)");
@@ -145,10 +156,10 @@ Preset parse(std::string_view text, const std::string& source) {
   } catch (const Json::exception& e) {
     fail(source, "not valid JSON: " + without_exception_tag(e.what()));
   }
-  return from_json(root, source);
+  return from_json(root, source, base_dir, member);
 }
 
-Preset load(const std::filesystem::path& path) {
+Preset load_impl(const std::filesystem::path& path, bool member) {
   // A preset is a few KB; the cap turns a wrong path (/dev/zero, a video) into one line.
   std::string text;
   try {
@@ -157,8 +168,15 @@ Preset load(const std::filesystem::path& path) {
     const std::string m = e.what(), prefix = io::one_line(path.string()) + ": ";
     fail(path.string(), m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m);
   }
-  return parse(text, path.string());
+  return parse_impl(text, path.string(), path.parent_path(), member);
 }
+}  // namespace
+
+Preset parse(std::string_view text, const std::string& source, const std::filesystem::path& base_dir) {
+  return parse_impl(text, source, base_dir, false);
+}
+
+Preset load(const std::filesystem::path& path) { return load_impl(path, false); }
 
 namespace {
 // nlohmann's dump(2) puts every array element on its own line; presets are edited by
@@ -208,8 +226,14 @@ std::string to_json_text(const Preset& p) {
 void save(const Preset& p, const std::filesystem::path& path) {
   const std::string source = path.string();
   if (auto errors = p.validate(); !errors.empty()) throw PresetError(source, std::move(errors));
+  // A family saved into another folder names its members from there.
+  Preset out = p;
+  std::error_code ec;
+  const auto folder = std::filesystem::absolute(path, ec).parent_path();
+  for (auto& m : out.family.members)
+    if (!m.path.empty()) m.source = std::filesystem::path(m.path).lexically_relative(folder).string();
   try {
-    io::write_file_atomically(path, to_json_text(p));
+    io::write_file_atomically(path, to_json_text(out));
   } catch (const io::IoError& e) {
     // The message starts with the path, which PresetError puts in front already.
     std::string why = e.what();

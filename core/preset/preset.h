@@ -44,11 +44,16 @@ struct Preset {
   rollout::SimulationSettings simulation;   // "simulation": optional
   optimize::OptimizationSettings optimization;        // "optimization": optional
   std::optional<optimize::Provenance> provenance;     // "provenance": set by pronk optimize
+  // "family" (preset/family_section.h): the automatic gait's members; with it the file
+  // has "command": {"gait": "auto"} and no gait, motion or control of its own (they are
+  // the family's pick at the first commanded speed).
+  rollout::GaitFamily family;
+  bool auto_gait = false;
 
   bool operator==(const Preset&) const = default;
 
   // What a roll-out of this preset needs, and back.
-  rollout::Setup setup() const { return {gait, motion, control, command, simulation, {}}; }
+  rollout::Setup setup() const { return {gait, motion, control, command, simulation, {}, family}; }
   void set_setup(const rollout::Setup& s) {
     gait = s.gait;
     motion = s.motion;
@@ -97,8 +102,9 @@ class PresetError : public std::runtime_error {
 // every problem found.
 inline constexpr std::size_t kMaxPresetBytes = std::size_t{64} << 20;
 Preset load(const std::filesystem::path& path);
-// The same from JSON text; `source` names it in messages.
-Preset parse(std::string_view json_text, const std::string& source);
+// The same from JSON text; `source` names it in messages. A family's member files are
+// found from `base_dir` (empty: the working directory).
+Preset parse(std::string_view json_text, const std::string& source, const std::filesystem::path& base_dir = {});
 // The file's text for `p`: every field written, in the order of the sections' visit().
 std::string to_json_text(const Preset& p);
 // Writes the file atomically: a temporary file in the same folder, then a rename, so a

@@ -1,5 +1,6 @@
 #include "preset/sections.h"
 
+#include "preset/family_section.h"
 #include "preset/optimization_section.h"
 
 #include <array>
@@ -12,7 +13,8 @@ namespace {
 void read_gait(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
   read_fields(j, "gait.", p.gait, Fields::Required, errors);
 }
-Json write_gait(const Preset& p) { return write_fields(p.gait); }
+// A family preset's gait, motion and control are its members' (family_section.h).
+Json write_gait(const Preset& p) { return p.family.empty() ? write_fields(p.gait) : Json(nullptr); }
 
 // Every motion number may be left out (starleth.md's defaults). The hip height curves take
 // as many knots as the file gives; an empty list is left to validate() to report.
@@ -29,17 +31,23 @@ void read_motion(const Json& j, Preset& p, std::vector<param::FieldError>& error
   }
   read_fields(section, "motion.", p.motion, Fields::Optional, errors);
 }
-Json write_motion(const Preset& p) { return write_fields(p.motion); }
+Json write_motion(const Preset& p) { return p.family.empty() ? write_fields(p.motion) : Json(nullptr); }
 
 // Controller, command and simulation: every key optional, defaults from starleth.md.
 void read_control(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
   read_fields(j, "control.", p.control, Fields::Optional, errors);
 }
-Json write_control(const Preset& p) { return write_fields(p.control); }
+Json write_control(const Preset& p) { return p.family.empty() ? write_fields(p.control) : Json(nullptr); }
 void read_command(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
-  read_fields(j, "command.", p.command, Fields::Optional, errors);
+  Json numbers = j;
+  read_command_extras(numbers, p, errors);
+  read_fields(numbers, "command.", p.command, Fields::Optional, errors);
 }
-Json write_command(const Preset& p) { return write_fields(p.command); }
+Json write_command(const Preset& p) {
+  Json j = write_fields(p.command);
+  write_command_extras(p, j);
+  return j;
+}
 // "engine" is a name, not a number: read here, the numbers by read_fields.
 void read_simulation(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
   if (j.is_object() && j.contains("engine")) {
@@ -66,13 +74,14 @@ Json write_simulation(const Preset& p) {
   return j;
 }
 
-constexpr std::array<Section, 7> kSections = {{
+constexpr std::array<Section, 8> kSections = {{
     {"gait", true, &read_gait, &write_gait},
     {"motion", false, &read_motion, &write_motion},
     {"control", false, &read_control, &write_control},
     {"command", false, &read_command, &write_command},
     {"simulation", false, &read_simulation, &write_simulation},
     {"optimization", false, &read_optimization, &write_optimization},
+    {"family", false, &read_family, &write_family},
     {"provenance", false, &read_provenance, &write_provenance},
 }};
 

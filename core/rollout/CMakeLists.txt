@@ -14,6 +14,7 @@ add_library(pronk_rollout STATIC
   trace.cpp
   transition_report.cpp
   gait_classes.cpp
+  gait_family.cpp
 )
 target_include_directories(pronk_rollout PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pronk_rollout PUBLIC pronk_sim pronk_actuate pronk_estimate pronk_control pronk_motion pronk_gait pronk_random)

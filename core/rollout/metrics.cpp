@@ -40,7 +40,7 @@ MetricsRecorder::MetricsRecorder(const model::RobotModel& model, const Setup& se
       dt_(setup.simulation.time_step_s),
       warmup_s_(warmup_cycles * setup.gait.cycle_fore_s),
       cycle_s_(setup.gait.cycle_fore_s),
-      steady_from_s_((setup.command.ramp_strides + 1.0) * setup.gait.cycle_fore_s) {
+      steady_from_s_(setup.command.ramp_end_s(setup.gait.cycle_fore_s) + setup.gait.cycle_fore_s) {
   m_.body_height_m = {1e9, -1e9};
   m_.pitch_rad = {1e9, -1e9};
   m_.roll_rad = {1e9, -1e9};

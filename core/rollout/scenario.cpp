@@ -7,24 +7,12 @@
 #include "rollout/attitude.h"
 
 namespace pronk::rollout {
-namespace {
-
-// Expected travel of the commanded forward speed over the roll-out: the ramp's mean speed
-// during the ramp, then the end speed.
-double commanded_distance(const Setup& s, double seconds) {
-  const double ramp_s = std::min(seconds, s.command.ramp_strides * s.gait.cycle_fore_s);
-  const double a = s.command.forward_start_mps, b = s.command.forward_end_mps;
-  const double during = ramp_s * 0.5 * (a + b);
-  return during + std::max(0.0, seconds - ramp_s) * b;
-}
-
-}  // namespace
 
 double obstacle_edge_x(const model::RobotModel& model, const Setup& setup, const PathPlace& place, double seconds) {
   double fore_feet_x = -1e9;
   for (int leg = 0; leg < 2; ++leg)
     fore_feet_x = std::max(fore_feet_x, model.leg(leg).hip.x() + setup.motion.foot_offset_x_m[leg]);
-  const double along = std::max(place.ahead_m, place.path_share * commanded_distance(setup, seconds));
+  const double along = std::max(place.ahead_m, place.path_share * setup.command.distance_m(seconds, setup.gait.cycle_fore_s));
   return fore_feet_x + model.legs()[0].foot_radius_m + along;
 }
 

@@ -17,23 +17,41 @@
 #include "estimate/estimator_params.h"
 #include "param/scalar.h"
 #include "sim/engine_kind.h"
+#include "rollout/gait_family.h"
 #include "rollout/sensor.h"
 
 namespace pronk::rollout {
 
+// One knot of a speed schedule: the forward speed commanded at a gait time.
+struct SpeedKnot {
+  double t_s = 0.0;
+  double forward_mps = 0.0;
+  bool operator==(const SpeedKnot&) const = default;
+};
+
 // The desired motion over time: a forward speed ramped from start to end over a number
 // of strides after the gait starts (the paper's flying trot: 0 to 0.25 m/s within 10
-// strides), constant lateral speed and yaw rate.
+// strides), constant lateral speed and yaw rate. Or, when `schedule` has knots, the
+// forward speed they give, linear between knots in gait time and held after the last
+// (0 -> top speed -> 0 for an automatic gait, whose strides change with the gait).
 struct CommandProfile : param::Visitable<CommandProfile> {
   double forward_start_mps = 0.0;
   double forward_end_mps = 0.0;
   double ramp_strides = 10.0;
   double lateral_mps = 0.0;
   double yaw_rate_radps = 0.0;
+  // Not tunable numbers, so not in visit(): preset/sections.cpp reads and writes them.
+  std::vector<SpeedKnot> schedule;
   bool operator==(const CommandProfile&) const = default;
 
   // The command `gait_time_s` after the gait started, with fore cycles of `cycle_s`.
   motion::Command at(double gait_time_s, double cycle_s) const;
+  // When the forward speed stops changing (the ramp's end, or the schedule's last knot).
+  double ramp_end_s(double cycle_s) const;
+  // The forward distance the command asks for over the first `seconds` of gait.
+  double distance_m(double seconds, double cycle_s) const;
+  // The schedule's errors ("command.schedule[1].t_s is ..."): times from 0 on, rising.
+  void check_schedule(const std::string& prefix, std::vector<param::FieldError>& errors) const;
 
   // What visit() walks (param::Visitable).
   template <class Self, class F>
@@ -131,6 +149,9 @@ struct Setup {
   SimulationSettings simulation;
   // Gait transitions, in time order (not tunable numbers: visit() leaves them out).
   std::vector<GaitChange> changes;
+  // The automatic gait: when it has members, the commanded speed picks the gait,
+  // motion and control parameters from them (rollout/gait_family.h). Not with `changes`.
+  GaitFamily family;
   bool operator==(const Setup&) const = default;
 
   template <class F>

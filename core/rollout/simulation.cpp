@@ -97,6 +97,9 @@ void Simulation::reset() {
     controller_.set_params(setup_.control);
   }
   next_change_ = 0;
+  family_position_.reset();
+  family_member_.clear();
+  family_switching_ = false;
   command_origin_s_ = 0.0;
   profile_ = setup_.command;
   stand_pose_ = standing_pose(model_, setup_.motion);
@@ -141,6 +144,30 @@ void Simulation::begin_transition(const GaitChange& change) {
   setup_ = target;
 }
 
+void Simulation::follow_family(double dt) {
+  const gait::GaitClock& clock = controller_.motion_generator().clock();
+  if (clock.pending() || clock.in_transition()) {   // one blend at a time
+    // While the gait class changes the command waits: a static walk's stride takes 2.5 s,
+    // and a ramp that went on through the wait for LF's touch-down and the blend would
+    // drive the old gait well past the speed it was picked for.
+    if (family_switching_) command_origin_s_ += dt;
+    return;
+  }
+  family_switching_ = false;
+  const double position = setup_.family.position(command().forward_mps, family_position_);
+  if (family_position_ && std::abs(position - *family_position_) < kFamilyRetarget) return;
+  const FamilyPick pick = setup_.family.at(position);
+  family_member_ = pick.name;
+  family_position_ = position;
+  if (pick.gait == setup_.gait && pick.motion == setup_.motion && pick.control == setup_.control) return;
+  family_switching_ = gait::classify(pick.gait) != gait::classify(setup_.gait);
+  controller_.begin_transition(pick.gait, pick.motion, pick.control, setup_.family.blend_strides,
+                               motion::TransitionStart::NextStride, gait::Rephase::LeastMovement);
+  setup_.gait = pick.gait;
+  setup_.motion = pick.motion;
+  setup_.control = pick.control;
+}
+
 void Simulation::set_setup(const Setup& setup) {
   checked(setup);
   start_ = setup;
@@ -176,6 +203,7 @@ void Simulation::step() {
     // With a 1 ms physics step a 400 Hz controller ticks every 2 or 3 steps; its dt is
     // the real time since the last tick, so the gait clock never drifts.
     const double dt = controller_started_ ? t - last_tick_s_ : 0.0;
+    if (!setup_.family.empty()) follow_family(dt);
     command_ = controller_.update(dt, measurement_, command());
     last_tick_s_ = t;
     next_tick_s_ = (controller_started_ ? next_tick_s_ : t) + controller_.period_s();

@@ -58,7 +58,9 @@ class Simulation {
   // Throws std::invalid_argument for an invalid change.
   void begin_transition(const GaitChange& change);
   // The command profile in effect and the gait time it begins (0, or the LF touch-down at
-  // which the last change's blend begins; before that the command holds).
+  // which the last change's blend begins; before that the command holds). With a gait
+  // family the profile waits while the gait class changes: its origin moves on by the
+  // time each such change takes.
   const CommandProfile& command_profile() const { return profile_; }
   double command_origin_s() const { return command_origin_s_; }
   // Overrides the command profile (GUI sliders); nullopt returns to the profile.
@@ -73,6 +75,8 @@ class Simulation {
   const control::Measurement& measurement() const { return measurement_; }
   // The actuators between the controller and the physics (clamps, delay, lag, limits).
   const actuate::ActuatorModel& actuators() const { return actuators_; }
+  // With a gait family: the name of the member the robot runs (the nearer one), else "".
+  const std::string& family_member() const { return family_member_; }
   // Whether the last step() ran a control tick.
   bool ticked() const { return ticked_; }
 
@@ -100,6 +104,12 @@ class Simulation {
   double fall_time_s_ = -1.0;
   std::optional<motion::Command> command_override_;
   std::size_t next_change_ = 0;   // the first of setup_.changes not yet begun
+  // With a gait family: where on it the robot runs (GaitFamily::pick), none before the
+  // first tick. One blend at a time, each starting at LF's touch-down.
+  std::optional<double> family_position_;
+  std::string family_member_;
+  bool family_switching_ = false;   // the blend under way changes the gait class
+  void follow_family(double dt);
   CommandProfile profile_;        // the command profile in effect, from command_origin_s_
   double command_origin_s_ = 0.0;
 };

@@ -2,6 +2,8 @@
 // --trace, and one clear error for a trace that cannot be written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -94,7 +96,7 @@ TEST_P(EveryPresetInMujoco, Runs20SecondsWithoutAFall) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryPresetInMujoco,
                          ::testing::Values("stand", "static_walk", "walking_trot", "trot", "running_trot", "flying_trot",
-                                           "pronk", "bound", "pace", "transverse_gallop", "a1/trot", "a1/bound"),
+                                           "pronk", "bound", "pace", "transverse_gallop", "auto", "a1/trot", "a1/bound"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)
@@ -148,6 +150,50 @@ TEST(CliEvalTransitions, WalkTrotPronkWithoutAFall) {
       EXPECT_EQ(j["gait_classes_seen"], nlohmann::json::parse(R"(["static_walk_lateral", "trot", "pronk"])")) << at;
     }
   }
+}
+
+// The automatic gait (issue 12 item 5), presets/auto.json: the commanded speed ramps 0 ->
+// 0.5 m/s -> 0 over 40 s and picks the static walk, the walking trot and the flying trot
+// from its family. In Bullet the measured footfalls run all three classes in the first
+// 20 s and back down again; in MuJoCo the flying trot loses its flight (its soft contact,
+// docs/results.md), so it reads as a trot there. No fall in either.
+TEST(CliEvalTransitions, TheAutomaticGaitRunsThreeClassesWithoutAFall) {
+  struct Run {
+    const char* engine;
+    double seconds;
+    const char* classes;
+  } runs[] = {{"bullet", 20, R"(["static_walk_lateral", "trot", "flying_trot"])"},
+              {"bullet", 50, R"(["static_walk_lateral", "trot", "flying_trot", "trot", "static_walk_lateral"])"},
+              {"mujoco", 50, nullptr}};
+  for (const auto& run : runs) {
+    const auto r = run_pronk("eval --json --preset " + preset("auto") + " --engine " + run.engine +
+                             " --seconds " + std::to_string(run.seconds));
+    if (r.status != 0 && r.err.find("MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const std::string at = std::string(run.engine) + " " + std::to_string(run.seconds) + " s";
+    EXPECT_FALSE(j["fell"].get<bool>()) << at << ": " << j["fall_reason"];
+    const auto& seen = j["gait_classes_seen"];
+    if (run.classes) {
+      EXPECT_EQ(seen, nlohmann::json::parse(run.classes)) << at;
+    } else {
+      ASSERT_GE(seen.size(), 3u) << at << ": " << seen;
+      EXPECT_EQ(seen.front(), "static_walk_lateral") << at;
+      EXPECT_EQ(seen.back(), "static_walk_lateral") << at;
+      EXPECT_NE(std::find(seen.begin(), seen.end(), "trot"), seen.end()) << at;
+    }
+  }
+}
+
+// An automatic gait is not a --then target, nor a preset to optimize: one line each.
+TEST(CliEvalTransitions, AnAutomaticGaitIsNoThenTarget) {
+  auto r = run_pronk("eval --preset " + preset("trot") + " --then " + preset("auto") + "@2 --seconds 3");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("that preset is an automatic gait (a family), expected a preset of one gait"), std::string::npos)
+      << r.err;
+  r = run_pronk("optimize --preset " + preset("auto") + " --evals 4");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is an automatic gait (a family of presets): optimize its members"), std::string::npos) << r.err;
 }
 
 // Walking trot -> bound and bound -> walking trot at four moments each, in both engines

@@ -203,6 +203,26 @@ TEST_F(GuiHeadless, OpeningAPresetWhileWalkingBlendsIntoIt) {
   EXPECT_TRUE(clock.pending() || clock.in_transition());
 }
 
+// The automatic gait in the GUI: opening presets/auto.json installs its family (it is not
+// blended into like a preset of one gait), the simulation panel names the member running,
+// and the command sliders' forward speed picks the gait live.
+TEST_F(GuiHeadless, TheAutomaticGaitFollowsTheSpeedSlider) {
+  ASSERT_TRUE(app().open(fs::path(PRONK_SOURCE_DIR) / "presets" / "auto.json"));
+  gui_->frames(2);
+  EXPECT_EQ(app().live().setup().family.members.size(), 3u);
+  EXPECT_EQ(app().item_text("sim.auto_gait").value_or("(no automatic gait line)"),
+            "automatic gait: static_walk (of 3 presets, by speed)");
+  // The sliders' command at 0.3 m/s: the walking trot's side of the family.
+  motion::Command c;
+  c.forward_mps = 0.3;
+  app().live().set_command_override(c);
+  const auto trot = preset::load(fs::path(PRONK_SOURCE_DIR) / "presets" / "walking_trot.json");
+  for (int i = 0; i < 400 && !(app().live().sim().setup().gait == trot.gait); ++i) gui_->frames(1);
+  EXPECT_TRUE(app().live().sim().setup().gait == trot.gait);
+  gui_->frames(1);
+  EXPECT_EQ(app().item_text("sim.auto_gait").value_or(""), "automatic gait: walking_trot (of 3 presets, by speed)");
+}
+
 TEST_F(GuiHeadless, ShortcutsPlayPauseResetAndSave) {
   const fs::path dir = fs::path(PRONK_BINARY_DIR) / "test_output" / "gui_save";
   fs::remove_all(dir);

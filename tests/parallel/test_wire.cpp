@@ -75,6 +75,15 @@ TEST(Wire, EverySetupScalarArrivesBitForBit) {
   const rollout::Setup back = round_trip(s, parallel::write_setup, parallel::read_setup);
   EXPECT_EQ(back, s);
   EXPECT_EQ(back.motion.hip_height_fore_knots.size(), 6u);
+  // The command's speed schedule is no scalar of visit(): it travels beside them.
+  rollout::Setup scheduled = s;
+  scheduled.command.schedule = {{0.0, 0.1}, {3.5, 0.45}, {9.0, 0.0}};
+  EXPECT_EQ(round_trip(scheduled, parallel::write_setup, parallel::read_setup), scheduled);
+  // A gait family would be lost on the way: refused.
+  rollout::Setup automatic = s;
+  automatic.family.members.resize(2);
+  parallel::WireWriter w;
+  EXPECT_THROW(parallel::write_setup(w, automatic), parallel::WireError);
 }
 
 TEST(Wire, EveryScenarioFieldArrives) {

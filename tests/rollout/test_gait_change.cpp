@@ -65,3 +65,44 @@ TEST(GaitChange, StartsAtTheNextStrideAndRampsTheCommand) {
   EXPECT_TRUE(sim.command_profile() == trot.command);
   EXPECT_TRUE(sim.controller().motion_generator().clock().params() == trot.setup().gait);
 }
+
+// The automatic gait inside a Simulation (presets/auto.json): the static walk until the
+// command passes the middle of the walk's and the trot's speeds (plus the hysteresis),
+// then one transition to the walking trot, starting at LF's touch-down; the command waits
+// while the class changes and goes on from the speed it had; reset() returns to the walk.
+TEST(GaitChange, TheAutomaticGaitFollowsTheCommandedSpeed) {
+  const model::RobotModel robot = model::RobotModel::load_default();
+  const preset::Preset automatic = load("auto"), walk = load("static_walk"), trot = load("walking_trot");
+  rollout::Simulation sim(robot, automatic.setup());
+  const gait::GaitClock& clock = sim.controller().motion_generator().clock();
+  // walk 0.1 | trot 0.15: the trot from 0.125 + 10 % of 0.05 on the way up.
+  const double up = 0.125 + 0.1 * 0.05;
+  double decided_s = -1.0, speed_then = 0.0;
+  bool first_done = false;
+  while (sim.gait_time_s() < 20.0) {
+    sim.step();
+    first_done |= decided_s >= 0 && !clock.pending() && !clock.in_transition();
+    if (decided_s < 0 && (clock.pending() || clock.in_transition())) {
+      decided_s = sim.gait_time_s();
+      speed_then = sim.command().forward_mps;
+      EXPECT_TRUE(sim.setup().gait == trot.gait);
+      EXPECT_EQ(sim.family_member(), trot.name);
+    }
+    if (decided_s < 0) {
+      EXPECT_TRUE(sim.setup().gait == walk.gait) << sim.gait_time_s();
+    } else if (!first_done) {
+      // (The wait moves on at the control ticks; the physics steps between them read
+      // the ramp up to two steps on, 5e-5 m/s.)
+      EXPECT_NEAR(sim.command().forward_mps, speed_then, 1e-4) << "the command waits, at " << sim.gait_time_s();
+    }
+  }
+  ASSERT_GT(decided_s, 0.0);
+  EXPECT_NEAR(speed_then, up, 0.002);   // decided at the first tick past the switch speed
+  EXPECT_FALSE(sim.fall().fell) << sim.fall().reason;
+  // The schedule went on after the wait: later than planned by the time the change took.
+  EXPECT_GT(sim.command_origin_s(), 0.5);
+  EXPECT_NEAR(sim.command().forward_mps, automatic.command.at(20.0 - sim.command_origin_s(), 1.0).forward_mps, 1e-9);
+  sim.reset();
+  EXPECT_TRUE(sim.setup().gait == walk.gait);
+  EXPECT_EQ(sim.command_origin_s(), 0.0);
+}
