@@ -254,7 +254,7 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
       trails.add(state);
       std::array<bool, gait::kNumLegs> contact{};
       for (int leg = 0; leg < gait::kNumLegs; ++leg) contact[leg] = state.feet[leg].contact;
-      strip.add(aps, f.gait, contact);
+      strip.add(f.aps, f.gait, contact);
       sim_s += std::chrono::duration<double>(Clock::now() - t0).count();
 
       FrameJob job;
@@ -262,13 +262,16 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
       job.scene = render::scene_from_state(robot, state, source->terrain(), scene_options, &trails);
       job.camera = camera.update(state.base_pose.translation(), 1.0 / opt.fps);
       render::OverlayInfo& info = job.info;
-      info.title = title;
+      // An automatic gait names the class it runs, frame by frame.
+      info.title = preset->family.empty()
+                       ? title
+                       : preset->name + "  \u00b7  " + std::string(gait::class_label(gait::classify(f.pattern)));
       info.subtitle = source->description();
       if (f.fell) info.subtitle += "; fell";
       info.time_s = t;
       // Rounded to the centimetre per second shown, so that a standing robot reads 0.00.
       info.speed_mps = std::round(state.base_linear_velocity.x() * 100.0) / 100.0 + 0.0;
-      info.aps = aps;
+      info.aps = f.aps;
       info.gait = f.gait;
       job.strip = strip;
       // The snapshot is one picture, not a stream: it gets its own multisampled render.

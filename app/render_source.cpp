@@ -43,7 +43,7 @@ SourceFrame StandingSource::advance_to(double time_s) {
     world_.step();
     clock_.advance(dt);
   }
-  return {&world_.state(), clock_.state()};
+  return {&world_.state(), clock_.state(), false, clock_.params(), clock_.params()};
 }
 
 RolloutSource::RolloutSource(const model::RobotModel& robot, const preset::Preset& preset)
@@ -52,8 +52,8 @@ RolloutSource::RolloutSource(const model::RobotModel& robot, const preset::Prese
 SourceFrame RolloutSource::advance_to(double time_s) {
   const double dt = sim_.setup().simulation.time_step_s;
   while (sim_.time_s() + 0.5 * dt < time_s) sim_.step();
-  SourceFrame f{&sim_.state(), sim_.controller().motion_generator().clock().state(), sim_.fall().fell};
-  return f;
+  const gait::GaitClock& clock = sim_.controller().motion_generator().clock();
+  return {&sim_.state(), clock.state(), sim_.fall().fell, clock.params(), sim_.setup().gait};
 }
 
 std::string RolloutSource::description() const {

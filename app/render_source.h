@@ -21,6 +21,10 @@ struct SourceFrame {
   const sim::RobotState* state = nullptr;  // valid until the next advance_to()
   gait::GaitState gait;
   bool fell = false;                       // the roll-out has fallen (it goes on)
+  // The pattern the clocks run now (blended during a gait change) and the one the robot
+  // runs or heads for: an automatic gait changes both as it goes.
+  gait::ApsParams aps;
+  gait::ApsParams pattern;
 };
 
 class StateSource {
