@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "motion/leg_geometry.h"
-#include "param/blend.h"
 
 namespace pronk::control {
 namespace {
@@ -56,8 +55,13 @@ void Controller::reset() {
 }
 
 void Controller::set_params(const ControllerParams& params) {
-  params_ = checked(params);
-  blend_.reset();
+  checked(params);
+  follower_.drop_blend();
+  apply_params(params);
+}
+
+void Controller::apply_params(const ControllerParams& params) {
+  params_ = params;
   contact_.set_params(params_.contact);
 }
 
@@ -66,12 +70,10 @@ void Controller::begin_transition(const gait::ApsParams& gait, const motion::Mot
                                   gait::Rephase how) {
   checked(params);
   motion_.begin_transition(gait, motion, strides, start, how);   // throws before anything changed
-  if (start == motion::TransitionStart::NextStride) {
-    pending_ = params;
-  } else {
-    pending_.reset();
-    blend_ = ParamsBlend{params_, params};
-  }
+  if (start == motion::TransitionStart::NextStride)
+    follower_.begin_at_next_stride(params);
+  else
+    follower_.begin_now(params_, params);
 }
 
 const JointCommand& Controller::update(double dt, const Measurement& m, const motion::Command& command) {
@@ -81,18 +83,8 @@ const JointCommand& Controller::update(double dt, const Measurement& m, const mo
   for (int leg = 0; leg < 4; ++leg) frames[leg] = model_.leg_frames(leg, m.q.segment<3>(3 * leg));
   const motion::MotionPlan& plan = motion_.update(dt, motion_input(m, frames), command);
   tick_.plan = plan;
-  if (pending_ && !motion_.clock().pending()) {   // the clock started the transition
-    blend_ = ParamsBlend{params_, *pending_};
-    pending_.reset();
-  }
-  if (blend_) {
-    // The gains follow the gait clock's transition, and are the target's once it ended.
-    const ParamsBlend b = *blend_;
-    const auto& clock = motion_.clock();
-    set_params(clock.in_transition() ? param::blend(b.from, b.to, clock.transition_progress()) : b.to);
-    if (clock.in_transition()) blend_ = b;
-  }
-
+  // The gains follow the gait clock's transition, and are the target's once it ended.
+  if (const auto params = follower_.follow(params_, motion_.clock())) apply_params(*params);
 
   // Where each foot is and how fast it moves (world), from the measured joints.
   std::array<Eigen::Vector3d, 4> foot_world, foot_velocity;

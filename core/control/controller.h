@@ -17,6 +17,7 @@
 #include "control/force_distribution.h"
 #include "control/joint_command.h"
 #include "gait/aps.h"
+#include "gait/transition_follower.h"
 #include "model/robot_model.h"
 #include "motion/motion_generator.h"
 
@@ -56,7 +57,7 @@ class Controller {
   // Live parameter changes (the GUI): effective from the next tick, no jump in the phase.
   void set_gait(const gait::ApsParams& gait) {
     motion_.set_gait(gait);
-    pending_.reset();
+    follower_.drop_pending();
   }
   void set_motion(const motion::MotionParams& motion) { motion_.set_motion(motion); }
   void set_params(const ControllerParams& params);
@@ -77,11 +78,9 @@ class Controller {
  private:
   const model::RobotModel& model_;
   ControllerParams params_;
-  struct ParamsBlend {
-    ControllerParams from, to;
-  };
-  std::optional<ParamsBlend> blend_;   // during a transition
-  std::optional<ControllerParams> pending_;   // a transition's target until the clock starts it
+  gait::TransitionFollower<ControllerParams> follower_;   // the gains during a gait transition
+  // set_params without ending a transition.
+  void apply_params(const ControllerParams& params);
   motion::MotionGenerator motion_;
   ContactStateMachine contact_;
   // The robot starts standing: a leg joins the gait at its first planned touch-down and

@@ -71,8 +71,4 @@ ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress,
   return a;
 }
 
-ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress) {
-  return blend_aps(from, to, progress, plan_rephase(from, wrap01(from.lag_pair), to, Rephase::KeepLf));
-}
-
 }  // namespace pronk::gait

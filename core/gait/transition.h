@@ -46,7 +46,5 @@ RephasePlan plan_rephase(const ApsParams& from, double pair_offset, const ApsPar
 // The pattern a fraction `progress` in [0, 1] of the way from `from` to `to` along `plan`
 // (the pair lag, which the clocks' drift sets, stays from's): progress 1 gives `to` exactly.
 ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress, const RephasePlan& plan);
-// The same along plan_rephase(..., KeepLf).
-ApsParams blend_aps(const ApsParams& from, const ApsParams& to, double progress);
 
 }  // namespace pronk::gait

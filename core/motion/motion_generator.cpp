@@ -8,7 +8,6 @@
 #include "motion/com_target.h"
 #include "motion/foot_placement.h"
 #include "motion/swing_trajectory.h"
-#include "param/blend.h"
 
 namespace pronk::motion {
 namespace {
@@ -53,12 +52,16 @@ void MotionGenerator::reset() { started_ = false; }
 
 void MotionGenerator::set_gait(const gait::ApsParams& gait) {
   clock_.set_params(gait);
-  pending_.reset();
+  follower_.drop_pending();
 }
 
 void MotionGenerator::set_motion(const MotionParams& motion) {
   throw_if_invalid(motion);
-  blend_.reset();
+  follower_.drop_blend();
+  apply_motion(motion);
+}
+
+void MotionGenerator::apply_motion(const MotionParams& motion) {
   params_ = motion;
   hip_heights_ = HipHeights(params_);
   swing_height_ = SwingHeightCurve(params_.swing_apex_m, params_.swing_apex_phase);
@@ -70,28 +73,16 @@ void MotionGenerator::begin_transition(const gait::ApsParams& gait, const Motion
   // Both throw before anything changed.
   if (start == TransitionStart::NextStride) {
     clock_.begin_transition_at_next_stride(gait, strides, how);
-    pending_ = motion;
+    follower_.begin_at_next_stride(motion);
   } else {
     clock_.begin_transition(gait, strides, how);
-    pending_.reset();
-    blend_ = MotionBlend{params_, motion};
+    follower_.begin_now(params_, motion);
   }
   follow_transition();
 }
 
 void MotionGenerator::follow_transition() {
-  if (pending_ && !clock_.pending()) {   // the clock started the transition
-    blend_ = MotionBlend{params_, *pending_};
-    pending_.reset();
-  }
-  if (!blend_) return;
-  const MotionBlend b = *blend_;
-  if (clock_.in_transition()) {
-    set_motion(param::blend(b.from, b.to, clock_.transition_progress()));
-    blend_ = b;
-  } else {
-    set_motion(b.to);
-  }
+  if (const auto motion = follower_.follow(params_, clock_)) apply_motion(*motion);
 }
 
 void MotionGenerator::start(const MeasuredState& s) {

@@ -12,6 +12,7 @@
 
 #include "gait/aps.h"
 #include "gait/schedule.h"
+#include "gait/transition_follower.h"
 #include "motion/hip_heights.h"
 #include "motion/leg_geometry.h"
 #include "motion/motion_params.h"
@@ -72,14 +73,12 @@ class MotionGenerator {
 
   // The motion parameters at the clock's transition progress; the target once it ends.
   void follow_transition();
+  // set_motion without ending a transition.
+  void apply_motion(const MotionParams& motion);
 
   gait::GaitClock clock_;
   MotionParams params_;
-  struct MotionBlend {
-    MotionParams from, to;
-  };
-  std::optional<MotionBlend> blend_;
-  std::optional<MotionParams> pending_;   // a transition's target until the clock starts it
+  gait::TransitionFollower<MotionParams> follower_;
   LegGeometry geometry_;
   HipHeights hip_heights_;
   SwingHeightCurve swing_height_;

@@ -54,12 +54,13 @@ TEST(Transition, BlendInterpolatesDurationsDutiesAndLags) {
   ApsParams a = find_pattern("trot")->aps, b = find_pattern("bound")->aps;
   a.lag_fore = 0.9;
   b.lag_fore = 0.1;
-  const ApsParams m = blend_aps(a, b, 0.5);
+  const RephasePlan plan = plan_rephase(a, wrap01(a.lag_pair), b, Rephase::KeepLf);
+  const ApsParams m = blend_aps(a, b, 0.5, plan);
   EXPECT_DOUBLE_EQ(m.cycle_fore_s, 0.5 * (a.cycle_fore_s + b.cycle_fore_s));
   EXPECT_DOUBLE_EQ(m.duty_hind, 0.5 * (a.duty_hind + b.duty_hind));
   EXPECT_NEAR(m.lag_fore, 0.0, 1e-12);   // 0.9 -> 1.0 == 0.0 -> 0.1, not through 0.5
-  EXPECT_EQ(blend_aps(a, b, 1.0), b);
-  EXPECT_EQ(blend_aps(a, b, 0.0).duty_fore, a.duty_fore);
+  EXPECT_EQ(blend_aps(a, b, 1.0, plan), b);
+  EXPECT_EQ(blend_aps(a, b, 0.0, plan).duty_fore, a.duty_fore);
 }
 
 // Trot -> bound over three strides at the controller's 400 Hz: after three blended fore
