@@ -122,6 +122,11 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
               m.mean_speed_mps, m.command_speed_mps);
   if (m.steady_speed_mps != 0.0 || m.steady_command_mps != 0.0)
     std::printf("steady     %.3f m/s after the ramp (command %.3f m/s)\n", m.steady_speed_mps, m.steady_command_mps);
+  if (m.steady_yaw_command_radps != 0.0)
+    std::printf("turning    %.3f rad/s after the ramp (command %.3f rad/s)%s\n", m.steady_yaw_rate_radps,
+                m.steady_yaw_command_radps,
+                m.turning_radius_m > 0 ? (", a circle of " + std::to_string(m.turning_radius_m).substr(0, 4) + " m radius").c_str()
+                                       : "");
   std::printf("body       height %.3f .. %.3f m, pitch %.1f .. %.1f deg\n", m.body_height_m[0], m.body_height_m[1],
               m.pitch_rad[0] * 180 / M_PI, m.pitch_rad[1] * 180 / M_PI);
   std::printf("flight     %.1f %% of the time below the 10 N contact threshold, %.1f %% with no contact force"

@@ -74,6 +74,9 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
   j["command_speed_mps"] = m.command_speed_mps;
   j["steady_speed_mps"] = m.steady_speed_mps;
   j["steady_command_mps"] = m.steady_command_mps;
+  j["steady_yaw_rate_radps"] = m.steady_yaw_rate_radps;
+  j["steady_yaw_command_radps"] = m.steady_yaw_command_radps;
+  j["turning_radius_m"] = m.turning_radius_m > 0 ? J(m.turning_radius_m) : J(nullptr);
   j["body_height_m"] = {m.body_height_m[0], m.body_height_m[1]};
   j["pitch_rad"] = {m.pitch_rad[0], m.pitch_rad[1]};
   j["roll_rad"] = {m.roll_rad[0], m.roll_rad[1]};

@@ -100,6 +100,9 @@ void MetricsRecorder::record(const MetricsSample& x) {
     if (t >= steady_from_s_) {
       steady_speed_sum_ += v_heading.x() * dt_;
       steady_command_sum_ += cmd.forward_mps * dt_;
+      steady_yaw_sum_ += s.base_angular_velocity.z() * dt_;
+      steady_ground_speed_sum_ += s.base_linear_velocity.head<2>().norm() * dt_;
+      steady_yaw_command_sum_ += cmd.yaw_rate_radps * dt_;
       steady_s_ += dt_;
     }
   }
@@ -227,6 +230,11 @@ RolloutMetrics MetricsRecorder::finish(const MetricsEnd& end, double wall_second
   m.speed_tracking_error = tracking_s_ > 0 ? tracking_sum_ / tracking_s_ : 0.0;
   m.steady_speed_mps = steady_s_ > 0 ? steady_speed_sum_ / steady_s_ : 0.0;
   m.steady_command_mps = steady_s_ > 0 ? steady_command_sum_ / steady_s_ : 0.0;
+  m.steady_yaw_rate_radps = steady_s_ > 0 ? steady_yaw_sum_ / steady_s_ : 0.0;
+  m.steady_yaw_command_radps = steady_s_ > 0 ? steady_yaw_command_sum_ / steady_s_ : 0.0;
+  // A body that turns while it moves runs a circle of radius |v| / |yaw rate|.
+  if (steady_s_ > 0 && std::abs(m.steady_yaw_rate_radps) > 1e-3)
+    m.turning_radius_m = steady_ground_speed_sum_ / steady_s_ / std::abs(m.steady_yaw_rate_radps);
   m.flight_fraction = evaluated_s_ > 0 ? flight_s_ / evaluated_s_ : 0.0;
   m.estimate_velocity_rms_mps =
       estimate_samples_ > 0 ? std::sqrt(estimate_v2_sum_ / static_cast<double>(estimate_samples_)) : 0.0;

@@ -46,6 +46,10 @@ struct RolloutMetrics {
   // Mean forward speed and command once the command ramp is over (plus one stride).
   double steady_speed_mps = 0.0;
   double steady_command_mps = 0.0;
+  // The same for turning: the base's mean yaw rate (world z) and the commanded one.
+  double steady_yaw_rate_radps = 0.0;
+  double steady_yaw_command_radps = 0.0;
+  double turning_radius_m = 0.0;        // of the steady part's path; 0 when it does not turn
   std::array<double, 2> body_height_m{};   // [min, max] of the base origin
   std::array<double, 2> pitch_rad{};
   std::array<double, 2> roll_rad{};
@@ -124,6 +128,7 @@ class MetricsRecorder {
   double heading0_ = 0.0;
   double evaluated_s_ = 0.0, flight_s_ = 0.0, flight_zero_s_ = 0.0, positive_work_j_ = 0.0, command_sum_ = 0.0, tracking_sum_ = 0.0, tracking_s_ = 0.0;
   double steady_from_s_ = 0.0, steady_s_ = 0.0, steady_speed_sum_ = 0.0, steady_command_sum_ = 0.0;
+  double steady_yaw_sum_ = 0.0, steady_yaw_command_sum_ = 0.0, steady_ground_speed_sum_ = 0.0;
   std::array<double, 4> last_liftoff_s_{};
   std::array<double, 4> stance_s_{};
   std::array<bool, 4> in_contact_{};

@@ -71,6 +71,36 @@ TEST(CliEval, TheA1TrotAndBoundRun20SecondsWithoutAFallWithinItsLimits) {
   }
 }
 
+// Turning (issue 12 item 1): the shipped trots turn in place at a commanded 0.5 rad/s and,
+// at 0.5 m/s with it, follow a circle of about 1 m radius. The report's steady yaw rate,
+// its command and the circle's radius.
+TEST(CliEval, TheTrotsTurnInPlaceAndOnACircle) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pronk_eval_turn_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* gait : {"trot", "walking_trot"}) {
+    for (double forward : {0.0, 0.5}) {
+      auto p = nlohmann::json::parse(std::ifstream(preset(gait)));
+      p["command"]["forward_end_mps"] = forward;
+      p["command"]["yaw_rate_radps"] = 0.5;
+      const auto file = dir / (std::string(gait) + "_" + std::to_string(forward) + ".json");
+      std::ofstream(file) << p.dump();
+      const auto r = run_pronk("eval --json --preset " + file.string());
+      ASSERT_EQ(r.status, 0) << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      const std::string at = std::string(gait) + " at " + std::to_string(forward) + " m/s";
+      EXPECT_FALSE(j["fell"].get<bool>()) << at;
+      EXPECT_DOUBLE_EQ(j["steady_yaw_command_radps"].get<double>(), 0.5) << at;
+      EXPECT_NEAR(j["steady_yaw_rate_radps"].get<double>(), 0.5, 0.05) << at;
+      ASSERT_FALSE(j["turning_radius_m"].is_null()) << at;
+      if (forward == 0.0)
+        EXPECT_LT(j["turning_radius_m"].get<double>(), 0.1) << at << ": in place";
+      else
+        EXPECT_NEAR(j["turning_radius_m"].get<double>(), 1.0, 0.1) << at << ": the circle";
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliEval, TheRobotComesFromThePresetAndAWrongRobotIsOneLine) {
   // presets/a1/ says "robot": "a1": without --robot the A1 runs it (its name is in the text).
   auto r = run_pronk("eval --seconds 1 --preset " + preset("a1/trot"));
