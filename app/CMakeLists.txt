@@ -20,6 +20,8 @@ add_executable(pronk
   cli_stress.cpp
   cli_optimize.cpp
   cli_plot.cpp
+  cli_atlas.cpp
+  imgui_png.cpp
   cli_new.cpp
   cli_gait.cpp
   cli_render.cpp

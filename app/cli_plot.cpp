@@ -2,9 +2,7 @@
 // roll-out of a `pronk optimize` run against its number, with the best-so-far line, above
 // a zoomed view of the same (the paper's Fig. 4). Drawn with Dear ImGui into an OSMesa
 // buffer, so it needs no display.
-#include <glad/gl.h>
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,10 +13,10 @@
 
 #include "commands.h"
 #include "gui/plot_widget.h"
+#include "imgui_png.h"
 #include "io/atomic_file.h"
 #include "optimize/history_csv.h"
 #include "render/image.h"
-#include "render/offscreen_context.h"
 
 namespace pronk::app {
 namespace {
@@ -50,59 +48,31 @@ int run_plot(const PlotOptions& opt) {
     return 1;
   }
 
-  render::OffscreenContext context(w, h);
-  ImGuiContext* imgui = ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(float(w), float(h));
-  const float scale = float(h) / 800.0f;
-  ImFontConfig font;
-  font.SizePixels = std::round(15.0f * scale);
-  if (FILE* f = std::fopen("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "rb")) {
-    std::fclose(f);
-    io.Fonts->AddFontFromFileTTF("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", font.SizePixels);
-  } else {
-    io.Fonts->AddFontDefault(&font);
-  }
-  ImGui::StyleColorsDark();
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(io.DisplaySize);
-  ImGui::Begin("plot", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground);
-  const float x_max = hist.evaluation.back();
-  const std::string title = opt.title.empty() ? opt.history : opt.title;
-  ImGui::Text("%s", title.c_str());
-  ImGui::TextDisabled("%zu roll-outs (%d fell), best cost %.4g at roll-out %.0f; cost per roll-out (blue), best so far (red)",
-                      hist.cost.size(), hist.falls, hist.best.back(),
-                      hist.evaluation[std::min_element(hist.cost.begin(), hist.cost.end()) - hist.cost.begin()]);
-  const float plot_h = (ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing()) / 2;
-  const gui::PlotSeries all[] = {{hist.evaluation, hist.cost, IM_COL32(80, 150, 255, 255), "cost", false, 1.0f},
-                                 {hist.evaluation, hist.best, IM_COL32(240, 80, 60, 255), "best so far", false, 2.0f}};
-  gui::PlotOptions full;
-  full.x_min = 1;
-  full.x_max = std::max(2.0f, x_max);
-  gui::line_plot("all roll-outs", ImVec2(0, plot_h), all, {}, full);
-  // The zoom: from the best cost to the median of the costs, where the search happens.
-  std::vector<float> sorted = hist.cost;
-  std::sort(sorted.begin(), sorted.end());
-  gui::PlotOptions zoom = full;
-  zoom.auto_y = false;
-  const float lo = sorted.front(), hi = std::max(sorted[sorted.size() / 2], lo + 1e-3f);
-  zoom.y_min = lo - 0.05f * (hi - lo);
-  zoom.y_max = hi;
-  gui::line_plot("zoomed: the best-so-far line", ImVec2(0, plot_h), all, {}, zoom);
-  ImGui::TextDisabled("x: roll-out 1 .. %.0f", x_max);
-  ImGui::End();
-  ImGui::Render();
-  glViewport(0, 0, w, h);
-  glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  const render::Image image = context.read_pixels();
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui::DestroyContext(imgui);
+  const render::Image image = draw_imgui_image(w, h, [&] {
+    const float x_max = hist.evaluation.back();
+    const std::string title = opt.title.empty() ? opt.history : opt.title;
+    ImGui::Text("%s", title.c_str());
+    ImGui::TextDisabled("%zu roll-outs (%d fell), best cost %.4g at roll-out %.0f; cost per roll-out (blue), best so far (red)",
+                        hist.cost.size(), hist.falls, hist.best.back(),
+                        hist.evaluation[std::min_element(hist.cost.begin(), hist.cost.end()) - hist.cost.begin()]);
+    const float plot_h = (ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing()) / 2;
+    const gui::PlotSeries all[] = {{hist.evaluation, hist.cost, IM_COL32(80, 150, 255, 255), "cost", false, 1.0f},
+                                   {hist.evaluation, hist.best, IM_COL32(240, 80, 60, 255), "best so far", false, 2.0f}};
+    gui::PlotOptions full;
+    full.x_min = 1;
+    full.x_max = std::max(2.0f, x_max);
+    gui::line_plot("all roll-outs", ImVec2(0, plot_h), all, {}, full);
+    // The zoom: from the best cost to the median of the costs, where the search happens.
+    std::vector<float> sorted = hist.cost;
+    std::sort(sorted.begin(), sorted.end());
+    gui::PlotOptions zoom = full;
+    zoom.auto_y = false;
+    const float lo = sorted.front(), hi = std::max(sorted[sorted.size() / 2], lo + 1e-3f);
+    zoom.y_min = lo - 0.05f * (hi - lo);
+    zoom.y_max = hi;
+    gui::line_plot("zoomed: the best-so-far line", ImVec2(0, plot_h), all, {}, zoom);
+    ImGui::TextDisabled("x: roll-out 1 .. %.0f", x_max);
+  });
   try {
     render::write_png(image, opt.out);
   } catch (const std::exception& e) {

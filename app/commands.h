@@ -15,6 +15,7 @@ void add_eval_command(CLI::App& app);
 void add_stress_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_atlas_command(CLI::App& app);
 void add_new_command(CLI::App& app);
 void add_gui_command(CLI::App& app);
 // --robot DIR on a command that rolls out (eval, stress, optimize, render, gui).

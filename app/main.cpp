@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   pronk::app::add_stress_command(app);
   pronk::app::add_optimize_command(app);
   pronk::app::add_plot_command(app);
+  pronk::app::add_atlas_command(app);
   pronk::app::add_new_command(app);
   pronk::app::add_gait_command(app);
   pronk::app::add_render_command(app);

@@ -23,3 +23,8 @@ if(TARGET pronk)
   pronk_add_test(test_write_faults SOURCES app/test_write_faults.cpp LIBS pronk_preset nlohmann_json::nlohmann_json)
   add_dependencies(test_write_faults pronk)
 endif()
+# pronk atlas on a small grid, and its speeds and cells (the arithmetic links pronk_command).
+if(TARGET pronk)
+  pronk_add_test(test_cli_atlas SOURCES app/test_cli_atlas.cpp LIBS pronk_command nlohmann_json::nlohmann_json)
+  add_dependencies(test_cli_atlas pronk)
+endif()

@@ -139,11 +139,13 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
   for (const auto& s : series) {
     pts.clear();
     if (s.points) {
-      // Small squares: two triangles each (llvmpipe pays per triangle).
+      // Small squares: two triangles each (llvmpipe pays per triangle); a thicker series
+      // has bigger ones.
+      const float half = 1.5f * std::max(1.0f, s.thickness);
       for (std::size_t i = 0; i < s.y.size(); ++i) {
         if (!drawable(s.y[i], scale)) continue;
         const ImVec2 p(X(s.x[i]), Y(to_axis(s.y[i], scale)));
-        draw->AddRectFilled(ImVec2(p.x - 1.5f, p.y - 1.5f), ImVec2(p.x + 1.5f, p.y + 1.5f), s.color);
+        draw->AddRectFilled(ImVec2(p.x - half, p.y - half), ImVec2(p.x + half, p.y + half), s.color);
       }
       continue;
     }

@@ -8,6 +8,7 @@ add_library(pronk_command STATIC
   optimize.cpp
   robot.cpp
   engine.cpp
+  atlas.cpp
 )
 target_include_directories(pronk_command PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(pronk_command PUBLIC pronk_preset pronk_optimize pronk_rollout pronk_model nlohmann_json::nlohmann_json)
