@@ -106,3 +106,36 @@ TEST(GaitChange, TheAutomaticGaitFollowsTheCommandedSpeed) {
   EXPECT_TRUE(sim.setup().gait == walk.gait);
   EXPECT_EQ(sim.command_origin_s(), 0.0);
 }
+
+// Within one gait class a family interpolates as the speed changes, one short blend after
+// another, and the command does not wait: only a change of class holds it.
+TEST(GaitChange, AFamilyOfOneClassInterpolatesWithoutHoldingTheCommand) {
+  const model::RobotModel robot = model::RobotModel::load_default();
+  const preset::Preset trot = load("walking_trot");
+  rollout::Setup setup = trot.setup();
+  rollout::FamilyMember slow{"", "", "slow", 0.1, trot.gait, trot.motion, trot.control};
+  rollout::FamilyMember fast = slow;
+  fast.name = "fast";
+  fast.speed_mps = 0.4;
+  fast.gait.cycle_fore_s = fast.gait.cycle_hind_s = 0.6;
+  setup.family.members = {slow, fast};
+  setup.command.schedule = {{0.0, 0.1}, {8.0, 0.4}};
+  rollout::Simulation sim(robot, setup);
+  int blends = 0;
+  bool was_blending = false;
+  const gait::GaitClock& clock = sim.controller().motion_generator().clock();
+  while (sim.gait_time_s() < 12.0) {
+    sim.step();
+    const bool blending = clock.pending() || clock.in_transition();
+    blends += blending && !was_blending;
+    was_blending = blending;
+  }
+  EXPECT_FALSE(sim.fall().fell) << sim.fall().reason;
+  EXPECT_EQ(sim.command_origin_s(), 0.0);
+  EXPECT_NEAR(sim.command().forward_mps, 0.4, 1e-9);
+  // From 0.8 s to 0.6 s in steps of at most 5 % of the way: many blends, and the last at
+  // the fast member.
+  EXPECT_GE(blends, 5);
+  EXPECT_NEAR(sim.setup().gait.cycle_fore_s, 0.6, 1e-9);
+  EXPECT_EQ(sim.family_member(), "fast");
+}
