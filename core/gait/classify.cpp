@@ -21,7 +21,7 @@ GaitClass classify(const ApsParams& a, double tol) {
   if (!a.steady()) return GaitClass::Other;
   const auto near = [tol](double lag, double value) { return lag_distance(lag, value) <= tol; };
   if (is_symmetrical(a, tol)) {
-    if (near(a.lag_pair, 0.5)) return gait_figures(a).flight_fraction > 0.0 ? GaitClass::FlyingTrot : GaitClass::Trot;
+    if (near(a.lag_pair, 0.5)) return gait_figures(a).flight_fraction >= kMinFlyingTrotFlight ? GaitClass::FlyingTrot : GaitClass::Trot;
     if (near(a.lag_pair, 0.0)) return GaitClass::Pace;
     if (gait_figures(a).min_legs_in_stance < 3) return GaitClass::Other;
     return wrap01(a.lag_pair) > 0.5 ? GaitClass::StaticWalkLateral : GaitClass::StaticWalkDiagonal;

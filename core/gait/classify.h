@@ -13,8 +13,9 @@
 //   gallop; one below and one above is the rotary gallop (the sequence goes around the
 //   body). The paper's "both smaller than 50 %" covers the transverse case.
 // - The half bound has one pair in phase (FL or HL = 0) and the other not.
-// - A trot with a planned flight phase (no leg in stance at some moment) is the flying
-//   trot: the paper's running trot, which the atlas ranks apart from the trot.
+// - A trot with a planned flight phase (no leg in stance for at least 3 % of the cycle) is
+//   the flying trot: the paper's running trot, which the atlas ranks apart from the trot.
+//   Less is a trot whose duty factor sits a hair under 50 %.
 // Lags count as equal to a defining value within `tolerance` cycles, so optimized values a
 // hair off 50 % still read as a trot. Unsteady patterns (D_h != D_f) are "other".
 #include <string_view>
@@ -39,6 +40,7 @@ enum class GaitClass {
 };
 
 inline constexpr double kLagTolerance = 0.02;   // cycles
+inline constexpr double kMinFlyingTrotFlight = 0.03;   // share of the cycle
 
 GaitClass classify(const ApsParams& aps, double tolerance = kLagTolerance);
 // Symmetrical (Hildebrand): both pairs' legs half a cycle apart, in steady state.

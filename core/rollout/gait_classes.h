@@ -17,7 +17,7 @@ namespace pronk::rollout {
 // lands 0.05 cycle late in MuJoCo. Flight under 3 % of a stride is a foot's late
 // touch-down rather than a flight phase.
 inline constexpr double kMeasuredLagTolerance = 0.1;   // cycles
-inline constexpr double kMinMeasuredFlight = 0.03;     // share of a stride
+inline constexpr double kMinMeasuredFlight = gait::kMinFlyingTrotFlight;   // share of a stride
 // No gait of a robot this size cycles faster: LF touch-downs closer than this are one.
 inline constexpr double kMinStrideS = 0.15;
 
