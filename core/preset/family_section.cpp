@@ -5,21 +5,7 @@
 
 namespace pronk::preset {
 
-namespace {
-
-bool read_number(const Json& obj, const char* key, const std::string& path, double& out,
-                 std::vector<param::FieldError>& errors) {
-  const auto it = obj.find(key);
-  if (it == obj.end()) return false;
-  if (!it->is_number()) {
-    errors.push_back({path, path + " is " + detail::describe_type(*it) + ", expected a number"});
-    return false;
-  }
-  out = it->get<double>();
-  return true;
-}
-
-}  // namespace
+using detail::read_number;
 
 void read_family(const Json& j, Preset& p, std::vector<param::FieldError>& errors) {
   if (!j.is_object()) {
@@ -29,8 +15,8 @@ void read_family(const Json& j, Preset& p, std::vector<param::FieldError>& error
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "blend_strides" && it.key() != "hysteresis" && it.key() != "members")
       errors.push_back({"family." + it.key(), "family." + it.key() + " is not a known field (blend_strides, hysteresis, members)"});
-  read_number(j, "blend_strides", "family.blend_strides", p.family.blend_strides, errors);
-  read_number(j, "hysteresis", "family.hysteresis", p.family.hysteresis, errors);
+  read_number(j, "blend_strides", "family.", p.family.blend_strides, errors);
+  read_number(j, "hysteresis", "family.", p.family.hysteresis, errors);
   const auto members = j.find("members");
   if (members == j.end() || !members->is_array() || members->empty()) {
     errors.push_back({"family.members", "family.members is " +
@@ -51,7 +37,7 @@ void read_family(const Json& j, Preset& p, std::vector<param::FieldError>& error
       if (it.key() != "preset" && it.key() != "speed_mps")
         errors.push_back({at + "." + it.key(), at + "." + it.key() + " is not a known field (preset, speed_mps)"});
     member.source = m["preset"].get<std::string>();
-    read_number(m, "speed_mps", at + ".speed_mps", member.speed_mps, errors);
+    read_number(m, "speed_mps", at + ".", member.speed_mps, errors);
     p.family.members.push_back(std::move(member));
   }
 }

@@ -65,6 +65,19 @@ std::string describe_type(const Json& j) {
   }
 }
 
+bool expect(const Json& j, bool ok, const std::string& path, const char* expected,
+            std::vector<param::FieldError>& errors) {
+  if (!ok) errors.push_back({path, path + " is " + describe_type(j) + ", expected " + expected});
+  return ok;
+}
+
+void read_number(const Json& obj, const char* key, const std::string& prefix, double& out,
+                 std::vector<param::FieldError>& errors) {
+  const auto it = obj.find(key);
+  if (it == obj.end()) return;
+  if (expect(*it, it->is_number(), prefix + key, "a number", errors)) out = it->get<double>();
+}
+
 void compare_shape(const Json& actual, const Json& shape, const std::string& path,
                    std::vector<param::FieldError>& errors) {
   if (shape.is_object()) {

@@ -32,6 +32,13 @@ void put(Json& section, std::string_view name, double value);
 void compare_shape(const Json& actual, const Json& shape, const std::string& path,
                    std::vector<param::FieldError>& errors);
 std::string describe_type(const Json& j);
+// Adds "<path> is <j's type>, expected <expected>" unless `ok`; returns `ok`.
+bool expect(const Json& j, bool ok, const std::string& path, const char* expected,
+            std::vector<param::FieldError>& errors);
+// Reads obj[key] into `out` if it is there; a value that is not a number is reported at
+// `prefix` + key. The sections read outside read_fields (optimization, family) use it.
+void read_number(const Json& obj, const char* key, const std::string& prefix, double& out,
+                 std::vector<param::FieldError>& errors);
 }  // namespace detail
 
 enum class Fields { Required, Optional };

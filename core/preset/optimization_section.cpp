@@ -3,23 +3,10 @@
 #include "optimize/param_space.h"
 
 namespace pronk::preset {
-namespace {
 
 using param::FieldError;
-
-bool expect(const Json& j, bool ok, const std::string& path, const char* expected, std::vector<FieldError>& errors) {
-  if (!ok) errors.push_back({path, path + " is " + detail::describe_type(j) + ", expected " + expected});
-  return ok;
-}
-
-void read_number(const Json& obj, const char* key, const std::string& prefix, double& out,
-                 std::vector<FieldError>& errors) {
-  const auto it = obj.find(key);
-  if (it == obj.end()) return;
-  if (expect(*it, it->is_number(), prefix + key, "a number", errors)) out = it->get<double>();
-}
-
-}  // namespace
+using detail::expect;
+using detail::read_number;
 
 void read_optimization(const Json& j, Preset& p, std::vector<FieldError>& errors) {
   const std::string prefix = "optimization.";
