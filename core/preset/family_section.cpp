@@ -49,12 +49,17 @@ Json write_family(const Preset& p) {
   return {{"blend_strides", p.family.blend_strides}, {"hysteresis", p.family.hysteresis}, {"members", members}};
 }
 
+bool says_auto_gait(const Json& root) {
+  const auto c = root.find("command");
+  if (c == root.end() || !c->is_object()) return false;
+  const auto g = c->find("gait");
+  return g != c->end() && g->is_string() && *g == "auto";
+}
+
 void read_command_extras(Json& j, Preset& p, std::vector<param::FieldError>& errors) {
   if (!j.is_object()) return;   // read_fields reports it
   if (const auto g = j.find("gait"); g != j.end()) {
-    if (g->is_string() && (*g == "auto" || *g == "fixed"))
-      p.auto_gait = *g == "auto";
-    else
+    if (!g->is_string() || (*g != "auto" && *g != "fixed"))
       errors.push_back({"command.gait", "command.gait is " + (g->is_string() ? "\"" + g->get<std::string>() + "\"" : detail::describe_type(*g)) +
                                             ", expected \"auto\" (the speed picks the gait from the family) or \"fixed\""});
     j.erase("gait");
@@ -79,7 +84,7 @@ void read_command_extras(Json& j, Preset& p, std::vector<param::FieldError>& err
 }
 
 void write_command_extras(const Preset& p, Json& j) {
-  if (p.auto_gait) j["gait"] = "auto";
+  if (!p.family.empty()) j["gait"] = "auto";
   if (!p.command.schedule.empty()) {
     Json s = Json::array();
     for (const auto& k : p.command.schedule) s.push_back({k.t_s, k.forward_mps});
@@ -87,14 +92,14 @@ void write_command_extras(const Preset& p, Json& j) {
   }
 }
 
-void resolve_family(Preset& p, const std::filesystem::path& base_dir, bool had_gait, const MemberLoader& load_member,
-                    std::vector<param::FieldError>& errors) {
+void resolve_family(Preset& p, const std::filesystem::path& base_dir, bool had_gait, bool auto_gait,
+                    const MemberLoader& load_member, std::vector<param::FieldError>& errors) {
   if (p.family.empty()) {
-    if (p.auto_gait)
+    if (auto_gait)
       errors.push_back({"command.gait", "command.gait is \"auto\" but the preset has no \"family\" to pick gaits from"});
     return;
   }
-  if (!p.auto_gait)
+  if (!auto_gait)
     errors.push_back({"family", "family: the members are picked by speed only with \"command\": {\"gait\": \"auto\"}"});
   if (had_gait)
     errors.push_back({"gait", "gait: a preset with a family takes its gait, motion and control from the members, "

@@ -107,7 +107,7 @@ Preset from_json(const Json& root, const std::string& source, const std::filesys
     fail(source, "family: the file is a family itself, expected a preset of one gait as a family's member", "family");
   if (errors.empty())
     resolve_family(p, base_dir, root.contains("gait") || root.contains("motion") || root.contains("control"),
-                   [](const std::filesystem::path& m) { return load_impl(m, true); }, errors);
+                   says_auto_gait(root), [](const std::filesystem::path& m) { return load_impl(m, true); }, errors);
   if (errors.empty())
     for (auto& e : p.validate()) errors.push_back(std::move(e));
   if (!errors.empty()) throw PresetError(source, std::move(errors));

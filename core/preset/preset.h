@@ -48,7 +48,6 @@ struct Preset {
   // has "command": {"gait": "auto"} and no gait, motion or control of its own (they are
   // the family's pick at the first commanded speed).
   rollout::GaitFamily family;
-  bool auto_gait = false;
 
   bool operator==(const Preset&) const = default;
 

@@ -58,7 +58,8 @@ std::string member(const std::filesystem::path& p, double speed) {
 TEST(FamilyPreset, TheShippedAutomaticGaitReadsItsMembers) {
   const Preset p = preset::load(shipped("auto"));
   ASSERT_EQ(p.family.members.size(), 3u);
-  EXPECT_TRUE(p.auto_gait);
+  // A preset with a family is an automatic gait: its file says so.
+  EXPECT_NE(preset::to_json_text(p).find("\"gait\": \"auto\""), std::string::npos);
   const Preset walk = preset::load(shipped("static_walk")), trot = preset::load(shipped("flying_trot"));
   EXPECT_EQ(p.family.members[0].name, walk.name);
   EXPECT_TRUE(p.family.members[0].gait == walk.gait);
