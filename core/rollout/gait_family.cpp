@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "param/blend.h"
+#include "rollout/command_ranges.h"
 
 namespace pronk::rollout {
 
@@ -50,18 +51,20 @@ FamilyPick GaitFamily::at(double position) const {
 
 std::vector<param::FieldError> GaitFamily::validate() const {
   std::vector<param::FieldError> errors;
-  if (!(blend_strides >= 0.0 && blend_strides <= 100.0))
+  if (!(blend_strides >= 0.0 && blend_strides <= kMaxTransitionStrides))
     errors.push_back({"family.blend_strides", "family.blend_strides is " + param::Range::format(blend_strides) +
-                                                  ", expected a number of strides in [0, 100]"});
+                                                  ", expected a number of strides in [0, " +
+                                                  param::Range::format(kMaxTransitionStrides) + "]"});
   if (!(hysteresis >= 0.0 && hysteresis <= 0.5))
     errors.push_back({"family.hysteresis", "family.hysteresis is " + param::Range::format(hysteresis) +
                                                ", expected a share of the speed gap in [0, 0.5]"});
   for (std::size_t i = 0; i < members.size(); ++i) {
     const FamilyMember& m = members[i];
     const std::string at = "family.members[" + std::to_string(i) + "]";
-    if (!(std::abs(m.speed_mps) <= 3.0))
+    if (!(std::abs(m.speed_mps) <= kMaxForwardSpeedMps))
       errors.push_back({at + ".speed_mps", at + ".speed_mps is " + param::Range::format(m.speed_mps) +
-                                               ", expected a forward speed in [-3, 3]"});
+                                               ", expected a forward speed in [" + param::Range::format(-kMaxForwardSpeedMps) +
+                                               ", " + param::Range::format(kMaxForwardSpeedMps) + "]"});
     else if (i > 0 && !(m.speed_mps > members[i - 1].speed_mps))
       errors.push_back({at + ".speed_mps", at + ".speed_mps is " + param::Range::format(m.speed_mps) +
                                                ", expected more than the member before (" +

@@ -5,10 +5,6 @@
 
 namespace pronk::rollout {
 
-namespace {
-constexpr double kMaxSpeedMps = 3.0;   // CommandProfile's speed range
-}
-
 motion::Command CommandProfile::at(double gait_time_s, double cycle_s) const {
   motion::Command c;
   if (!schedule.empty()) {
@@ -61,13 +57,14 @@ void CommandProfile::check_schedule(const std::string& prefix, std::vector<param
     const std::string at = prefix + "schedule[" + std::to_string(i) + "]";
     const SpeedKnot& k = schedule[i];
     const double earliest = i == 0 ? 0.0 : schedule[i - 1].t_s;
-    if (!std::isfinite(k.t_s) || k.t_s < earliest || (i > 0 && k.t_s == earliest))
+    if (!std::isfinite(k.t_s) || (i == 0 ? k.t_s < earliest : k.t_s <= earliest))
       errors.push_back({at, at + " is at " + param::Range::format(k.t_s) + " s, expected a gait time " +
                                 (i == 0 ? std::string(">= 0") : "after " + param::Range::format(earliest) + " s") +
                                 " (knots in time order)"});
-    if (!(std::abs(k.forward_mps) <= kMaxSpeedMps))
-      errors.push_back({at, at + " asks for " + param::Range::format(k.forward_mps) +
-                                " m/s, expected a forward speed in [-3, 3]"});
+    if (!(std::abs(k.forward_mps) <= kMaxForwardSpeedMps))
+      errors.push_back({at, at + " asks for " + param::Range::format(k.forward_mps) + " m/s, expected a forward speed in [" +
+                                param::Range::format(-kMaxForwardSpeedMps) + ", " +
+                                param::Range::format(kMaxForwardSpeedMps) + "]"});
   }
 }
 
@@ -96,7 +93,8 @@ std::vector<param::FieldError> Setup::validate() const {
       previous_s = c.at_s;
     if (!(c.strides >= 0.0 && c.strides <= kMaxTransitionStrides))
       errors.push_back({at + "strides", at + "strides is " + param::Range::format(c.strides) +
-                                            ", expected a number of strides in [0, 100]"});
+                                            ", expected a number of strides in [0, " +
+                                            param::Range::format(kMaxTransitionStrides) + "]"});
   }
   for (auto& e : family.validate()) errors.push_back(e);
   if (!family.empty() && !changes.empty())

@@ -17,6 +17,7 @@
 #include "estimate/estimator_params.h"
 #include "param/scalar.h"
 #include "sim/engine_kind.h"
+#include "rollout/command_ranges.h"
 #include "rollout/gait_family.h"
 #include "rollout/sensor.h"
 
@@ -56,7 +57,8 @@ struct CommandProfile : param::Visitable<CommandProfile> {
   // What visit() walks (param::Visitable).
   template <class Self, class F>
   static void visit_impl(Self& s, F& f) {
-    const param::Range speed = param::with_typical(param::closed(-3.0, 3.0), -1.0, 1.0);
+    const param::Range speed =
+        param::with_typical(param::closed(-kMaxForwardSpeedMps, kMaxForwardSpeedMps), -1.0, 1.0);
     f(std::string_view("forward_start_mps"), s.forward_start_mps, speed);
     f(std::string_view("forward_end_mps"), s.forward_end_mps, speed);
     f(std::string_view("ramp_strides"), s.ramp_strides, param::with_typical(param::closed(0.0, 1000.0), 0.0, 20.0));
@@ -139,7 +141,6 @@ struct GaitChange {
   CommandProfile command;
   bool operator==(const GaitChange&) const = default;
 };
-inline constexpr double kMaxTransitionStrides = 100.0;
 
 struct Setup {
   gait::ApsParams gait;
