@@ -20,15 +20,13 @@ P blend(const P& a, const P& b, double s) {
   if (s >= 1.0) return b;
   std::vector<double> to;
   b.visit([&to](std::string_view, const double& v, const Range&) { to.push_back(v); });
-  std::size_t count = 0;
-  a.visit([&count](std::string_view, const double&, const Range&) { ++count; });
-  if (count != to.size()) return s < 0.5 ? a : b;
   P out = a;
   std::size_t i = 0;
   out.visit([&](std::string_view, double& v, const Range&) {
-    v += s * (to[i] - v);
+    if (i < to.size()) v += s * (to[i] - v);
     ++i;
   });
+  if (i != to.size()) return s < 0.5 ? a : b;   // not the same shape
   return out;
 }
 
