@@ -62,11 +62,10 @@ std::vector<std::string> split(const std::string& s) {
 
 // Cost of transport against speed: a curve per gait through its feasible cells, the
 // cheapest feasible gait at each speed marked with a white square.
-void draw_figure(const std::vector<command::AtlasCell>& cells, const std::vector<std::string>& gaits, const std::string& out) {
+void draw_figure(const nlohmann::ordered_json& doc, const std::vector<std::string>& gaits, const std::string& out) {
   static const ImU32 colors[] = {IM_COL32(90, 160, 255, 255), IM_COL32(240, 90, 70, 255), IM_COL32(80, 200, 120, 255),
                                  IM_COL32(230, 190, 60, 255), IM_COL32(190, 110, 230, 255), IM_COL32(60, 200, 210, 255),
                                  IM_COL32(240, 140, 200, 255)};
-  const auto doc = command::atlas_json(cells);
   std::map<std::string, std::pair<std::vector<float>, std::vector<float>>> curves;
   std::vector<float> cx, cy;
   float x_max = 0.1f;
@@ -79,18 +78,16 @@ void draw_figure(const std::vector<command::AtlasCell>& cells, const std::vector
     y.push_back(c["cost_of_transport"].get<float>());
     if (c["cheapest"].get<bool>()) cx.push_back(v), cy.push_back(c["cost_of_transport"].get<float>());
   }
-  std::vector<std::string> labels;
-  for (const auto& g : gaits) labels.push_back(g);
   const render::Image image = draw_imgui_image(1200, 800, [&] {
     ImGui::Text("pronk atlas: cost of transport against speed");
     ImGui::TextDisabled("%zu cells; a curve per gait through the cells that run and track their speed within 10 %%; "
-                        "white: the cheapest gait at each speed", cells.size());
+                        "white: the cheapest gait at each speed", doc["cells"].size());
     std::vector<gui::PlotSeries> series;
     for (std::size_t i = 0; i < gaits.size(); ++i) {
       const auto it = curves.find(gaits[i]);
       if (it == curves.end()) continue;
       const ImU32 color = colors[i % (sizeof colors / sizeof *colors)];
-      series.push_back({it->second.first, it->second.second, color, labels[i].c_str(), false, 2.0f});
+      series.push_back({it->second.first, it->second.second, color, gaits[i].c_str(), false, 2.0f});
       series.push_back({it->second.first, it->second.second, color, "", true, 1.5f});
     }
     series.push_back({cx, cy, IM_COL32(255, 255, 255, 255), "cheapest", true, 3.0f});
@@ -115,6 +112,7 @@ int run_atlas(const AtlasOptions& opt) {
     request.threads = opt.threads;
     request.work_weight = opt.work_weight;
     request.stress = !opt.no_stress;
+    request.pronk_version = PRONK_VERSION;
     command::check_atlas_request(request);
     fs::create_directories(fs::path(opt.out) / "cells");
     fs::create_directories(fs::path(opt.out) / "presets");
@@ -186,7 +184,7 @@ int run_atlas(const AtlasOptions& opt) {
   io::write_file_atomically(fs::path(opt.out) / "atlas.json", doc.dump(2) + "\n");
   if (!opt.figure.empty()) {
     try {
-      draw_figure(cells, request.gaits, opt.figure);
+      draw_figure(doc, request.gaits, opt.figure);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "pronk atlas: %s\n", e.what());
       return 1;

@@ -114,7 +114,7 @@ AtlasCell run_atlas_cell(const model::RobotModel& robot, const preset::Preset& s
     const optimize::GenerationReport r = optimizer.step();
     if (on_generation) on_generation(r.evaluations, r.budget);
   }
-  preset::Preset best = best_preset(start, start.name, settings, optimizer, start_cost, "atlas");
+  preset::Preset best = best_preset(start, start.name, settings, optimizer, start_cost, request.pronk_version);
   best.description = "pronk atlas: the " + gait + " optimized for " + std::to_string(speed_mps).substr(0, 4) +
                      " m/s (robust cost, positive work weighted " + std::to_string(request.work_weight).substr(0, 5) + ")";
   preset::save(best, preset_path);

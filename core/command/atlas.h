@@ -42,6 +42,7 @@ struct AtlasRequest {
   int threads = 0;
   double work_weight = 0.01;        // per J and second of gait: 10x a preset's usual
   bool stress = true;
+  std::string pronk_version;        // for the cells' presets' provenance
 };
 
 struct AtlasCell {
