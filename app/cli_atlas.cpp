@@ -132,7 +132,8 @@ int run_atlas(const AtlasOptions& opt) {
       const command::AtlasGait* base = nullptr;
       for (const auto& g : command::atlas_gaits())
         if (g.name == gait) base = &g;
-      fs::path warm;   // the slower neighbour's best, while it runs
+      fs::path warm;   // the best of the fastest slower cell that runs
+      std::vector<command::AtlasCell> gait_cells;
       for (double speed : request.speeds) {
         ++done;
         const std::string stem = command::cell_stem(gait, speed);
@@ -143,6 +144,8 @@ int run_atlas(const AtlasOptions& opt) {
         if (resumed) {   // done in an earlier run
           cell = command::cell_from_json(
               nlohmann::json::parse(io::read_file(cell_file, std::size_t{1} << 20, "atlas cell")), cell_file.string());
+        } else if (command::atlas_sweep_ended(gait_cells)) {
+          cell = command::skipped_cell(gait, speed);
         } else {
           const preset::Preset from = warm.empty() ? command::atlas_start(*base, opt.presets) : preset::load(warm);
           const auto cell_start = std::chrono::steady_clock::now();
@@ -160,15 +163,17 @@ int run_atlas(const AtlasOptions& opt) {
           ran_s += cell.wall_s;
         }
         cells.push_back(cell);
-        warm = cell.runs ? preset_file : fs::path();
+        gait_cells.push_back(cell);
+        if (cell.runs) warm = preset_file;
         if (!opt.quiet) {
           const double eta = ran > 0 ? ran_s / double(ran) * double(total - done) : 0.0;
           char stress[32] = "-";
           if (cell.stress_score) std::snprintf(stress, sizeof stress, "%.2f", *cell.stress_score);
           std::fprintf(stderr, "pronk atlas: [%zu/%zu] %s %.2f m/s: %s, %.3f m/s, CoT %.3f, peak %.0f W, stress %s%s; ETA %s\n",
                        done, total, gait.c_str(), speed,
-                       cell.feasible ? (cell.within_limits ? "feasible" : "feasible beyond the limits")
-                                     : (cell.runs ? "runs, off its speed" : "falls"),
+                       cell.skipped    ? "not searched, the two slower cells fell"
+                       : cell.feasible ? (cell.within_limits ? "feasible" : "feasible beyond the limits")
+                                       : (cell.runs ? "runs, off its speed" : "falls"),
                        cell.steady_speed_mps, cell.cost_of_transport, cell.peak_power_w, stress,
                        resumed ? " (from an earlier run)" : "",
                        ran > 0 ? duration_text(eta).c_str() : "-");
@@ -195,8 +200,9 @@ int run_atlas(const AtlasOptions& opt) {
   } else {
     std::printf("%-12s %6s  %-10s %8s %8s %8s %7s\n", "gait", "speed", "result", "steady", "CoT", "peak W", "stress");
     for (const auto& c : doc["cells"]) {
-      const std::string result = c["feasible"].get<bool>() ? (c["cheapest"].get<bool>() ? "cheapest" : "feasible")
-                                                           : (c["runs"].get<bool>() ? "off speed" : "falls");
+      const std::string result = c["skipped"].get<bool>()   ? "skipped"
+                                 : c["feasible"].get<bool>() ? (c["cheapest"].get<bool>() ? "cheapest" : "feasible")
+                                                             : (c["runs"].get<bool>() ? "off speed" : "falls");
       char stress[16] = "-";
       if (!c["stress_score"].is_null()) std::snprintf(stress, sizeof stress, "%.2f", c["stress_score"].get<double>());
       std::printf("%-12s %6.2f  %-10s %8.3f %8.3f %8.0f %7s\n", c["gait"].get<std::string>().c_str(),

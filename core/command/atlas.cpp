@@ -94,6 +94,21 @@ std::string cell_stem(const std::string& gait, double speed_mps) {
   return buf;
 }
 
+bool atlas_sweep_ended(const std::vector<AtlasCell>& slower) {
+  if (slower.size() < std::size_t(kAtlasFallsToEnd)) return false;
+  for (std::size_t i = slower.size() - kAtlasFallsToEnd; i < slower.size(); ++i)
+    if (slower[i].runs) return false;
+  return true;
+}
+
+AtlasCell skipped_cell(const std::string& gait, double speed_mps) {
+  AtlasCell c;
+  c.gait = gait;
+  c.speed_mps = speed_mps;
+  c.skipped = true;
+  return c;
+}
+
 AtlasCell run_atlas_cell(const model::RobotModel& robot, const preset::Preset& start_in, const std::string& gait,
                          double speed_mps, const AtlasRequest& request, const std::filesystem::path& preset_path,
                          const std::function<void(int, int)>& on_generation) {
@@ -155,7 +170,8 @@ nlohmann::ordered_json cell_json(const AtlasCell& c) {
           {"stress_score", c.stress_score ? J(*c.stress_score) : J(nullptr)},
           {"preset", c.preset},
           {"rollouts", c.rollouts},
-          {"wall_s", c.wall_s}};
+          {"wall_s", c.wall_s},
+          {"skipped", c.skipped}};
 }
 
 AtlasCell cell_from_json(const nlohmann::json& j, const std::string& source) {
@@ -173,6 +189,7 @@ AtlasCell cell_from_json(const nlohmann::json& j, const std::string& source) {
     c.preset = j.at("preset").get<std::string>();
     c.rollouts = j.at("rollouts").get<int>();
     c.wall_s = j.at("wall_s").get<double>();
+    c.skipped = j.value("skipped", false);   // cells of the first atlas runs have no such key
   } catch (const nlohmann::json::exception& e) {
     throw CommandError(source + ": not an atlas cell (" + std::string(e.what()) + ")");
   }

@@ -58,7 +58,17 @@ struct AtlasCell {
   std::string preset;               // the cell's best, relative to the atlas folder
   int rollouts = 0;
   double wall_s = 0.0;
+  bool skipped = false;             // not searched: the gait's sweep had ended (below)
 };
+
+// A gait's sweep over rising speeds ends once this many of its cells in a row fell: each
+// faster cell would cost a whole search for a gait that no longer runs, and its warm start
+// (the last cell that ran) has already failed at a lower speed.
+constexpr int kAtlasFallsToEnd = 2;
+// `slower`: the gait's cells so far, in rising speed. Skipped cells count as fallen.
+bool atlas_sweep_ended(const std::vector<AtlasCell>& slower);
+// The record of a cell not searched because its gait's sweep had ended.
+AtlasCell skipped_cell(const std::string& gait, double speed_mps);
 
 // "0.1:2.0:0.1" (from, to, step; to included within rounding) or "0.2,0.5,1"; throws
 // CommandError naming the option.

@@ -59,6 +59,30 @@ TEST(Atlas, CellsRoundTripAndTheCheapestIsMarkedPerSpeed) {
                pronk::command::CommandError);
 }
 
+TEST(Atlas, AGaitsSweepEndsAfterTwoFallsInARow) {
+  using pronk::command::AtlasCell;
+  using pronk::command::atlas_sweep_ended;
+  AtlasCell runs{"bound", 0.1, true, true, true, 0.1, 0.3, 50, 1.0, "presets/bound_0.10.json", 120, 60};
+  AtlasCell falls = runs;
+  falls.runs = falls.feasible = falls.within_limits = false;
+  EXPECT_FALSE(atlas_sweep_ended({}));
+  EXPECT_FALSE(atlas_sweep_ended({falls}));
+  EXPECT_FALSE(atlas_sweep_ended({runs, falls}));
+  EXPECT_FALSE(atlas_sweep_ended({falls, runs}));        // fell once, then ran again: go on
+  EXPECT_FALSE(atlas_sweep_ended({falls, runs, falls}));
+  EXPECT_TRUE(atlas_sweep_ended({runs, falls, falls}));
+  const AtlasCell skipped = pronk::command::skipped_cell("bound", 0.4);
+  EXPECT_TRUE(atlas_sweep_ended({runs, falls, falls, skipped}));
+  EXPECT_FALSE(skipped.runs);
+  EXPECT_FALSE(skipped.feasible);
+  EXPECT_EQ(skipped.rollouts, 0);
+  // The flag survives its file; a cell written before it existed reads as searched.
+  EXPECT_TRUE(pronk::command::cell_from_json(pronk::command::cell_json(skipped), "s").skipped);
+  auto old = pronk::command::cell_json(runs);
+  old.erase("skipped");
+  EXPECT_FALSE(pronk::command::cell_from_json(old, "old").skipped);
+}
+
 TEST(CliAtlas, ASmallAtlasRunsResumesAndDrawsItsFigure) {
   const fs::path dir = fs::temp_directory_path() / ("pronk_atlas_" + std::to_string(::getpid()));
   fs::remove_all(dir);
