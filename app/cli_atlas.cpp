@@ -60,43 +60,55 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-// Cost of transport against speed: a curve per gait through its feasible cells, the
-// cheapest feasible gait at each speed marked with a white square.
+// Cost of transport against speed (log scale: the flight gaits' slow cells cost ten times
+// the trot's): a curve per gait through its feasible cells, its cells that run off their
+// speed as faint points, and the cheapest feasible gait at each speed marked white.
 void draw_figure(const nlohmann::ordered_json& doc, const std::vector<std::string>& gaits, const std::string& out) {
   static const ImU32 colors[] = {IM_COL32(90, 160, 255, 255), IM_COL32(240, 90, 70, 255), IM_COL32(80, 200, 120, 255),
                                  IM_COL32(230, 190, 60, 255), IM_COL32(190, 110, 230, 255), IM_COL32(60, 200, 210, 255),
                                  IM_COL32(240, 140, 200, 255)};
-  std::map<std::string, std::pair<std::vector<float>, std::vector<float>>> curves;
-  std::vector<float> cx, cy;
+  struct Points {
+    std::vector<float> x, y;
+  };
+  std::map<std::string, Points> feasible, off_speed;
+  Points cheapest;
   float x_max = 0.1f;
   for (const auto& c : doc["cells"]) {
     const float v = c["speed_mps"].get<float>();
     x_max = std::max(x_max, v);
-    if (!c["feasible"].get<bool>()) continue;
-    auto& [x, y] = curves[c["gait"].get<std::string>()];
-    x.push_back(v);
-    y.push_back(c["cost_of_transport"].get<float>());
-    if (c["cheapest"].get<bool>()) cx.push_back(v), cy.push_back(c["cost_of_transport"].get<float>());
+    if (!c["runs"].get<bool>()) continue;
+    Points& p = (c["feasible"].get<bool>() ? feasible : off_speed)[c["gait"].get<std::string>()];
+    p.x.push_back(v);
+    p.y.push_back(c["cost_of_transport"].get<float>());
+    if (c["cheapest"].get<bool>()) cheapest.x.push_back(v), cheapest.y.push_back(c["cost_of_transport"].get<float>());
   }
   const render::Image image = draw_imgui_image(1200, 800, [&] {
     ImGui::Text("pronk atlas: cost of transport against speed");
-    ImGui::TextDisabled("%zu cells; a curve per gait through the cells that run and track their speed within 10 %%; "
-                        "white: the cheapest gait at each speed", doc["cells"].size());
+    ImGui::TextDisabled("%zu cells; lines: the cells that run and track their speed within 10 %%; faint points: cells "
+                        "that run off their speed; white: the cheapest gait at each speed", doc["cells"].size());
     std::vector<gui::PlotSeries> series;
     for (std::size_t i = 0; i < gaits.size(); ++i) {
-      const auto it = curves.find(gaits[i]);
-      if (it == curves.end()) continue;
       const ImU32 color = colors[i % (sizeof colors / sizeof *colors)];
-      series.push_back({it->second.first, it->second.second, color, gaits[i].c_str(), false, 2.0f});
-      series.push_back({it->second.first, it->second.second, color, "", true, 1.5f});
+      const ImU32 faint = (color & 0x00FFFFFFu) | (IM_COL32_A_MASK & IM_COL32(0, 0, 0, 150));
+      const auto f = feasible.find(gaits[i]);
+      const auto o = off_speed.find(gaits[i]);
+      if (f == feasible.end() && o == off_speed.end()) continue;
+      if (f != feasible.end()) {
+        series.push_back({f->second.x, f->second.y, color, gaits[i].c_str(), false, 2.0f});
+        series.push_back({f->second.x, f->second.y, color, "", true, 1.5f});
+      }
+      if (o != off_speed.end())
+        series.push_back({o->second.x, o->second.y, faint, f == feasible.end() ? gaits[i].c_str() : "", true, 1.3f});
     }
-    series.push_back({cx, cy, IM_COL32(255, 255, 255, 255), "cheapest", true, 3.0f});
+    series.push_back({cheapest.x, cheapest.y, IM_COL32(255, 255, 255, 255), "cheapest", true, 3.0f});
     gui::PlotOptions o;
     o.x_min = 0.0f;
     o.x_max = x_max * 1.05f;
+    o.log_y = true;
+    o.x_ticks = true;
     gui::line_plot("cost of transport (positive work / m g d)",
                    ImVec2(0, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing()), series, {}, o);
-    ImGui::TextDisabled("x: commanded speed 0 .. %.2f m/s", o.x_max);
+    ImGui::TextDisabled("x: commanded speed [m/s]");
   });
   render::write_png(image, out);
 }

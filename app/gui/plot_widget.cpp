@@ -73,7 +73,7 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
   }
 
   const float left = p0.x + 3.6f * fs, right = p1.x - 0.4f * fs;
-  const float top = p0.y + 1.3f * fs, bottom = p1.y - 0.4f * fs;
+  const float top = p0.y + 1.3f * fs, bottom = p1.y - (o.x_ticks ? 1.5f : 0.4f) * fs;
   auto X = [&](float x) { return left + (x - o.x_min) / std::max(o.x_max - o.x_min, 1e-9f) * (right - left); };
   auto Y = [&](float a) { return bottom - (a - lo) / (hi - lo) * (bottom - top); };
 
@@ -100,10 +100,17 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
       ticks.emplace_back(t, buf);
     }
   } else if (scale == Scale::Log) {
-    for (float t = std::ceil(lo); t <= hi; t += 1.0f) {
-      std::snprintf(buf, sizeof buf, "1e%d", int(std::lround(t)));
-      ticks.emplace_back(t, buf);
-    }
+    // Powers of ten; over less than about two decades also their doubles and fives.
+    const bool fine = hi - lo < 2.5f;
+    for (float k = std::floor(lo); k <= hi; k += 1.0f)
+      for (double m : {1.0, 2.0, 5.0}) {
+        if (m > 1.0 && !fine) continue;
+        const float t = float(std::log10(m)) + k;
+        if (t < lo || t > hi) continue;
+        std::snprintf(buf, sizeof buf, "%g", m * std::pow(10.0, double(std::lround(k))));   // 0.2, 1, 50, 1e+06
+        ticks.emplace_back(t, buf);
+      }
+    std::sort(ticks.begin(), ticks.end());
   } else {
     // 0 and the powers of ten on either side, at their places on the scale.
     for (int k = -1; k <= 12; ++k)
@@ -116,6 +123,19 @@ void line_plot(const char* title, ImVec2 size, std::span<const PlotSeries> serie
         ticks.emplace_back(to_axis(v, scale), buf);
       }
     std::sort(ticks.begin(), ticks.end());
+  }
+  if (o.x_ticks) {
+    const float step = tick_step(o.x_max - o.x_min, 8);
+    float last_label_x = -1e30f;
+    for (float t = std::ceil(o.x_min / step) * step; t <= o.x_max + 1e-6f * step; t += step) {
+      const float x = X(t);
+      draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), IM_COL32(48, 52, 60, 255));
+      std::snprintf(buf, sizeof buf, "%g", std::abs(t) < step * 1e-3f ? 0.0f : t);
+      const float w = ImGui::CalcTextSize(buf).x;
+      if (x - 0.5f * w < last_label_x + 0.5f * fs) continue;
+      draw->AddText(ImVec2(x - 0.5f * w, bottom + 0.2f * fs), IM_COL32(160, 165, 175, 255), buf);
+      last_label_x = x + 0.5f * w;
+    }
   }
   float last_label_y = 1e30f;
   for (const auto& [t, label] : ticks) {

@@ -33,6 +33,9 @@ struct PlotOptions {
   // sign(v) log10(1 + |v|): orders of magnitude on both sides of 0, for costs that run
   // from a fall's 1000s down to a reward's negative values. Ignored with log_y.
   bool symlog_y = false;
+  // Vertical grid lines with their x values below the plot (off: the time axes of the
+  // GUI's live plots, which say their span in the title).
+  bool x_ticks = false;
 };
 
 // Draws the plot, `size` pixels (width <= 0: the remaining width), and advances the cursor.
