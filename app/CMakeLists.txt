@@ -3,6 +3,9 @@ find_package(CLI11 REQUIRED)
 # `pronk render`'s body, shared with the Python module (python/): options checked, frames
 # rendered and written.
 add_library(pronk_render_job STATIC
+  frame_drawer.cpp
+  frame_process.cpp
+  frame_wire.cpp
   frame_workers.cpp
   render_job.cpp
   render_source.cpp

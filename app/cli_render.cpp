@@ -65,7 +65,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--snapshot-msaa", opt->snapshot_msaa, "Multisampled edges for the --snapshot frame (default 4)");
   cmd->add_flag("--standing", opt->standing, "Show the robot standing under a joint PD instead of the roll-out");
   cmd->add_option("--crf", opt->crf, "x264 quality, lower is better (default 20)");
-  cmd->add_option("--x264", opt->x264_preset, "x264 speed preset (default veryfast; ultrafast encodes faster, 4x larger)");
+  cmd->add_option("--x264", opt->x264_preset, "x264 speed preset (default: veryfast with subpixel refinement 1; ultrafast encodes faster, 4x larger)");
   cmd->add_option("--threads", opt->threads, "Frames drawn at once, each by its own thread and OSMesa context (default 0: one per core)");
   cmd->add_flag("--quiet", opt->quiet, "No progress or summary");
   add_robot_option(cmd, opt->robot);

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "frame_drawer.h"
+#include "frame_process.h"
 #include "render/gl_loader.h"
 #include "render/offscreen_context.h"
 
@@ -24,6 +26,9 @@ struct FrameWorkers::Impl {
   render::RenderSettings settings;
   bool overlay = true;
   int count = 1;
+  DrawIn where = DrawIn::Threads;
+  const model::RobotModel* robot = nullptr;
+  std::vector<std::unique_ptr<DrawingProcess>> processes;   // where == Processes: thread k feeds process k
   // Two slots per thread: each thread has a frame to draw while its last one waits to be taken.
   std::vector<Slot> slots;
   std::vector<std::thread> threads;
@@ -42,60 +47,85 @@ struct FrameWorkers::Impl {
     changed.notify_all();
   }
 
+  bool queued(int i) { return slot(i).state == State::Queued && slot(i).job.index == i; }
+
+  void mark_drawn(Slot& s) {
+    std::lock_guard lock(mutex);
+    s.state = State::Drawn;
+    changed.notify_all();
+  }
+
   // Thread k draws frames k, k + count, k + 2 count, ... in its own context.
-  void run(int k) {
-    try {
-      std::unique_ptr<render::OffscreenContext> context;
-      std::unique_ptr<render::SceneRenderer> renderer;
-      std::unique_ptr<render::OverlayRenderer> text;
+  void draw(int k) {
+    FrameDrawer* drawer = nullptr;
+    std::unique_ptr<FrameDrawer> own;
+    {
+      // Contexts start one at a time: the GL loader fills process-wide function pointers.
+      static std::mutex startup;
+      std::lock_guard one_at_a_time(startup);
+      own = std::make_unique<FrameDrawer>(width, height, settings, overlay);
+      drawer = own.get();
+      std::lock_guard lock(mutex);
+      if (k == 0) renderer_name = render::gl_renderer_string();
+      ++ready;
+      changed.notify_all();
+    }
+    for (int i = k;; i += count) {
       {
-        // Contexts start one at a time: the GL loader fills process-wide function pointers.
-        static std::mutex startup;
-        std::lock_guard one_at_a_time(startup);
-        context = std::make_unique<render::OffscreenContext>(width, height);
-        renderer = std::make_unique<render::SceneRenderer>(settings);
-        if (overlay) text = std::make_unique<render::OverlayRenderer>(height);
-        std::lock_guard lock(mutex);
-        if (k == 0) renderer_name = render::gl_renderer_string();
-        ++ready;
-        changed.notify_all();
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return closing || error || queued(i); });
+        if (closing || error) return;
       }
-      auto draw = [&](FrameJob& job) {
-        renderer->render(job.scene, job.camera, width, height);
-        if (text) text->draw(job.info, width, height);
-        return context->finish_rgba();
-      };
-      for (int i = k;; i += count) {
-        Slot* s = nullptr;
+      drawer->draw(slot(i).job, slot(i).out);
+      mark_drawn(slot(i));
+    }
+  }
+
+  // Thread k has process k draw frames k, k + count, ...: it sends frame i + count as
+  // soon as it is queued, before receiving frame i, so the process goes on drawing while
+  // frame i travels back.
+  void feed(int k) {
+    DrawingProcess& process = *processes[std::size_t(k)];
+    {
+      std::lock_guard lock(mutex);
+      ++ready;
+      changed.notify_all();
+    }
+    int outstanding = -1;   // the frame sent and not yet received
+    auto receive = [&] {
+      process.receive(slot(outstanding).out);
+      mark_drawn(slot(outstanding));
+      outstanding = -1;
+    };
+    for (int i = k;; i += count) {
+      // Waiting for job i, the outstanding frame goes back at once if it is the one the
+      // caller takes next (at the end of the video no job i comes).
+      while (true) {
+        bool job = false;
         {
           std::unique_lock lock(mutex);
-          changed.wait(lock, [&] { return closing || error || (slot(i).state == State::Queued && slot(i).job.index == i); });
+          changed.wait(lock, [&] { return closing || error || queued(i) || (outstanding >= 0 && taken == outstanding); });
           if (closing || error) return;
-          s = &slot(i);
+          job = queued(i);
         }
-        FrameJob& job = s->job;
-        job.info.strip = &job.strip;
-        s->out.index = i;
-        s->out.snapshot = render::Image();
-        if (job.snapshot_msaa >= 0) {
-          renderer->set_msaa_samples(job.snapshot_msaa);
-          draw(job);
-          context->read_pixels(s->out.snapshot);
-          renderer->set_msaa_samples(settings.msaa_samples);
-        }
-        const unsigned char* rgba = draw(job);
-        if (job.want_yuv)
-          render::rgba_bottom_up_to_yuv420(rgba, width, height, s->out.yuv);
-        else
-          s->out.yuv = render::YuvFrame();
-        if (job.want_rgb)
-          context->read_pixels(s->out.image);
-        else
-          s->out.image = render::Image();
-        std::lock_guard lock(mutex);
-        s->state = State::Drawn;
-        changed.notify_all();
+        if (job) break;
+        receive();
       }
+      if (!process.send(slot(i).job)) {   // too large to send ahead
+        receive();
+        process.send(slot(i).job);
+      }
+      if (outstanding >= 0) receive();
+      outstanding = i;
+    }
+  }
+
+  void run(int k) {
+    try {
+      if (where == DrawIn::Threads)
+        draw(k);
+      else
+        feed(k);
     } catch (...) {
       fail(std::current_exception());
     }
@@ -112,19 +142,31 @@ struct FrameWorkers::Impl {
   }
 };
 
-FrameWorkers::FrameWorkers(int threads, int width, int height, const render::RenderSettings& settings, bool overlay)
+FrameWorkers::FrameWorkers(int count, int width, int height, const render::RenderSettings& settings, bool overlay,
+                           DrawIn where, const model::RobotModel* robot)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
-  if (threads < 1) throw render::RenderError("frames need at least one drawing thread, not " + std::to_string(threads));
+  if (count < 1) throw render::RenderError("frames need at least one drawer, not " + std::to_string(count));
   d.width = width;
   d.height = height;
   d.settings = settings;
   d.overlay = overlay;
-  d.count = threads;
-  d.slots.resize(static_cast<std::size_t>(2 * threads));
-  for (int k = 0; k < threads; ++k) d.threads.emplace_back([&d, k] { d.run(k); });
+  d.count = count;
+  // Drawing processes are forked from a process without OSMesa state: one that has made
+  // a context (a test, a Python session that drew before) draws in threads, the same frames.
+  if (where == DrawIn::Processes && render::OffscreenContext::made_in_this_process()) where = DrawIn::Threads;
+  d.where = where;
+  d.robot = robot;
+  d.slots.resize(static_cast<std::size_t>(2 * count));
+  if (where == DrawIn::Processes) {
+    // Every fork before the first thread: a child has only the thread that forked it.
+    for (int k = 0; k < count; ++k)
+      d.processes.push_back(std::make_unique<DrawingProcess>(width, height, settings, overlay, robot));
+    d.renderer_name = d.processes.front()->renderer_name();
+  }
+  for (int k = 0; k < count; ++k) d.threads.emplace_back([&d, k] { d.run(k); });
   std::unique_lock lock(d.mutex);
-  d.changed.wait(lock, [&] { return d.ready == threads || d.error; });
+  d.changed.wait(lock, [&] { return d.ready == count || d.error; });
   if (d.error) {
     const std::exception_ptr e = d.error;
     lock.unlock();
@@ -142,6 +184,9 @@ void FrameWorkers::submit(FrameJob job) {
     throw render::RenderError("frame " + std::to_string(job.index) + " was submitted out of order (expected " +
                               std::to_string(d.submitted) + ")");
   if (d.error) std::rethrow_exception(d.error);
+  if (d.where == DrawIn::Processes && job.scene.robot && job.scene.robot != d.robot)
+    throw render::RenderError("frame " + std::to_string(job.index) +
+                              " draws another robot than its drawing processes were started with");
   // Only take() frees a slot, and it runs on this thread: waiting here would never end.
   if (d.submitted - d.taken == static_cast<int>(d.slots.size()))
     throw render::RenderError("every frame slot is in flight: take a frame before submitting another");
@@ -172,7 +217,14 @@ int FrameWorkers::in_flight() const {
 }
 
 int FrameWorkers::capacity() const { return static_cast<int>(impl_->slots.size()); }
-int FrameWorkers::threads() const { return impl_->count; }
+double FrameWorkers::drawing_process_cpu_s() const {
+  double s = 0.0;
+  for (const auto& p : impl_->processes) s += p->cpu_s();
+  return s;
+}
+
+int FrameWorkers::count() const { return impl_->count; }
+FrameWorkers::DrawIn FrameWorkers::where() const { return impl_->where; }
 const std::string& FrameWorkers::renderer_name() const { return impl_->renderer_name; }
 
 }  // namespace pronk::app

@@ -36,7 +36,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// CPU time of every thread of the process (llvmpipe's and x264's included) [s].
+// CPU time of every thread of the process (llvmpipe's and x264's included) [s]; the
+// drawing processes' is FrameWorkers::drawing_process_cpu_s().
 double process_cpu_s() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -153,7 +154,8 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
   if (opt.threads < 0 || opt.threads > 64) fail("--threads must be in 0..64 (0: one per core)");
   static const char* const kX264Presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
                                              "medium",    "slow",      "slower",   "veryslow"};
-  if (std::find(std::begin(kX264Presets), std::end(kX264Presets), opt.x264_preset) == std::end(kX264Presets))
+  if (!opt.x264_preset.empty() &&
+      std::find(std::begin(kX264Presets), std::end(kX264Presets), opt.x264_preset) == std::end(kX264Presets))
     fail("--x264 " + opt.x264_preset + " is not an x264 preset (ultrafast, superfast, veryfast, ..., veryslow)");
 
   model::RobotModel robot;
@@ -165,8 +167,10 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
 
 
   const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // Each drawing thread rasterizes its own frames (FrameWorkers), so llvmpipe needs no
-  // threads of its own: they would only take turns with the drawing threads for the cores.
+  // Each drawer rasterizes its own frames (FrameWorkers), so llvmpipe needs no threads of
+  // its own: they would only take turns with the drawers for the cores. More than one
+  // drawer draws in child processes, which rasterize at the same time where threads of one
+  // process would take turns (frame_process.h).
   if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "0", 0);
   RenderSummary summary;
   summary.frames = frames;
@@ -177,7 +181,8 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
     render::RenderSettings settings;
     settings.shadows = !opt.no_shadows;
     settings.msaa_samples = opt.msaa;
-    FrameWorkers workers(threads, width, height, settings, !opt.no_overlay);
+    FrameWorkers workers(threads, width, height, settings, !opt.no_overlay,
+                         threads > 1 ? FrameWorkers::DrawIn::Processes : FrameWorkers::DrawIn::Threads, &robot);
     std::unique_ptr<render::VideoWriter> video;
     if (!opt.out.empty()) {
       render::VideoSettings vs;
@@ -185,7 +190,8 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
       vs.height = height;
       vs.fps = opt.fps;
       vs.crf = opt.crf;
-      vs.preset = opt.x264_preset;
+      vs.preset = opt.x264_preset.empty() ? "veryfast" : opt.x264_preset;
+      if (opt.x264_preset.empty()) vs.x264_params = "subme=1";
       video = std::make_unique<render::VideoWriter>(opt.out, vs);
     }
     std::unique_ptr<StateSource> source = make_state_source(robot, *preset, opt.standing);
@@ -199,9 +205,10 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
     if (!robot.source_dir().empty() && robot.source_dir() != model::RobotModel::default_urdf_path().parent_path())
       title = robot.name() + "  \u00b7  " + title;
     if (!opt.quiet)
-      std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s, %d drawing thread%s\n",
+      std::fprintf(stderr, "pronk render: %s (%s), %s; %d frames of %dx%d at %d fps on %s, %s\n",
                    preset->name.c_str(), gait_label.c_str(), source->description().c_str(), frames, width, height,
-                   opt.fps, workers.renderer_name().c_str(), threads, threads == 1 ? "" : "s");
+                   opt.fps, workers.renderer_name().c_str(),
+                   threads == 1 ? "drawn on one thread" : (std::to_string(threads) + " drawing processes").c_str());
 
     // The named views frame StarlETH; another robot is framed at its own size (a ratio of
     // exactly 1 for StarlETH, whose pictures stay as they were).
@@ -225,14 +232,14 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
     DrawnFrame drawn;
     double sim_s = 0;
     const auto start = Clock::now();
-    const double cpu_start = process_cpu_s();
+    const double cpu_start = process_cpu_s() + workers.drawing_process_cpu_s();
     auto last_report = start;
     std::size_t next_pick = 0;
     // The oldest frame in flight goes to the video, snapshot and sheet, in frame order.
     auto take_one = [&] {
       workers.take(drawn);
       if (!drawn.snapshot.empty()) std::swap(snapshot, drawn.snapshot);
-      if (video) video->add_frame(drawn.yuv);
+      if (video) video->swap_in_frame(drawn.yuv);
       if (next_pick < picks.size() && picks[next_pick] == drawn.index) {
         sheet_tiles.push_back(render::downscale(drawn.image, opt.sheet_tile_width));
         ++next_pick;
@@ -300,7 +307,7 @@ RenderSummary run_render(const RenderOptions& opt, const std::atomic<bool>& stop
         std::printf("wrote %s: %zu frames\n", opt.contact_sheet.c_str(), sheet_tiles.size());
       // Encoding overlaps rendering on its own thread, so the throughput of the two is the
       // wall time without the simulation's share.
-      const double cpu_ms = (process_cpu_s() - cpu_start) * 1e3 / frames;
+      const double cpu_ms = (process_cpu_s() + workers.drawing_process_cpu_s() - cpu_start) * 1e3 / frames;
       std::printf("%d frames in %.2f s (%.1f frames/s); render%s %.1f frames/s without the simulation's %.2f s; "
                   "CPU %.1f ms per frame\n",
                   frames, wall, frames / wall, video ? " + encode" : "", frames / std::max(wall - sim_s, 1e-9), sim_s,

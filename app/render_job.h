@@ -22,7 +22,10 @@ struct RenderOptions {
   int sheet_frames = 12, sheet_columns = 4, sheet_tile_width = 320;
   bool no_shadows = false, no_overlay = false, forces = false, trails = false, quiet = false, standing = false;
   int msaa = 0, snapshot_msaa = 4, crf = 20;
-  std::string x264_preset = "veryfast";
+  // x264's speed preset; empty: pronk's default, veryfast with subpixel refinement 1 (on
+  // pronk's videos the same PSNR as veryfast, 42.8 dB against a lossless encode, for 8 %
+  // less CPU and a 9 % larger file; it keeps 1280x720 above 60 frames/s on two cores).
+  std::string x264_preset;
   int threads = 0;     // --threads: frames drawn at once, each on its own OSMesa context; 0: one per core
   std::string robot;   // --robot (command/robot.h); empty: the preset's, else StarlETH
   std::string engine;  // --engine (command/engine.h); empty: the preset's, else Bullet

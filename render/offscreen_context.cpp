@@ -4,6 +4,7 @@
 #include <glad/gl.h>
 #include <GL/osmesa.h>
 
+#include <atomic>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -11,6 +12,12 @@
 #include "render/gl_loader.h"
 
 namespace pronk::render {
+
+namespace {
+std::atomic<bool> g_context_made{false};
+}  // namespace
+
+bool OffscreenContext::made_in_this_process() { return g_context_made.load(); }
 
 struct OffscreenContext::Impl {
   OSMesaContext context = nullptr;
@@ -29,6 +36,7 @@ OffscreenContext::OffscreenContext(int width, int height)
                          OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3,
                          0};
+  g_context_made = true;   // from here on llvmpipe may have threads and locks of its own
   impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!impl_->context) throw RenderError("OSMesa could not create an OpenGL 3.3 core context");
   impl_->buffer.resize(static_cast<std::size_t>(width) * height * 4);

@@ -30,6 +30,11 @@ class OffscreenContext {
   // is: RGBA, bottom row first, width() * height() * 4 bytes, valid until the next draw.
   const unsigned char* finish_rgba();
 
+  // Whether this process has tried to make a context. Once it has, llvmpipe has threads
+  // (a shader cache's, rasterizers') whose locks a fork would copy without the threads
+  // that release them: a child forked after that must not use OSMesa (frame_process.h).
+  static bool made_in_this_process();
+
   // Largest width or height accepted by the constructor.
   static constexpr int kMaxSize = 8192;
 

@@ -151,6 +151,10 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
   d.codec->time_base = AVRational{1, settings.fps};
   d.codec->framerate = AVRational{settings.fps, 1};
   d.codec->gop_size = 2 * settings.fps;
+  // One x264 thread: pronk render's drawers keep the other cores busy (x264's own frame
+  // threads only took turns with them, for 1 ms more CPU per frame), and the video's
+  // bytes then do not depend on how many cores the machine has.
+  d.codec->thread_count = 1;
   // The frames are BT.601 limited range (render/yuv_frame.h); say so, so players convert back alike.
   d.codec->colorspace = AVCOL_SPC_SMPTE170M;
   d.codec->color_primaries = AVCOL_PRI_SMPTE170M;
@@ -208,6 +212,15 @@ void VideoWriter::add_frame(const YuvFrame& frame) {
   slot.y.assign(frame.y.begin(), frame.y.end());
   slot.u.assign(frame.u.begin(), frame.u.end());
   slot.v.assign(frame.v.begin(), frame.v.end());
+  queue_slot();
+}
+
+void VideoWriter::swap_in_frame(YuvFrame& frame) {
+  check_size(frame.width, frame.height);
+  if (frame.y.size() != std::size_t(frame.width) * std::size_t(frame.height) ||
+      frame.u.size() != std::size_t(frame.width / 2) * std::size_t(frame.height / 2) || frame.v.size() != frame.u.size())
+    throw RenderError("a yuv420p frame's planes do not match its size");
+  std::swap(next_slot(), frame);
   queue_slot();
 }
 

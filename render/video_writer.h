@@ -34,6 +34,9 @@ class VideoWriter {
   void add_frame(const Image& frame);
   // The same for a frame already in yuv420p (converted on the drawing threads).
   void add_frame(const YuvFrame& frame);
+  // The same without a copy: the writer keeps `frame`'s memory and gives it an encoded
+  // frame's in exchange (its contents then unspecified).
+  void swap_in_frame(YuvFrame& frame);
   // Flushes the encoder, writes the MP4 index and moves the file into place.
   void finish();
   int frames_written() const;  // frames added so far

@@ -24,6 +24,14 @@ void ContactStrip::add(const ApsParams& aps, const GaitState& g, const std::arra
   }
 }
 
+ContactStrip ContactStrip::from_samples(std::array<std::deque<Sample>, kNumLegs> rows) {
+  ContactStrip strip;
+  strip.samples_ = std::move(rows);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (const Sample& s : strip.samples_[leg]) strip.covered_[leg] += s.advance;
+  return strip;
+}
+
 void ContactStrip::clear() {
   for (auto& s : samples_) s.clear();
   covered_.fill(0.0);

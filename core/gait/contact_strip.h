@@ -31,6 +31,8 @@ class ContactStrip {
   };
   // Oldest first; spans at most one cycle of the row.
   const std::deque<Sample>& samples(int leg) const { return samples_[leg]; }
+  // A strip holding these rows (a copy sent to another process to be drawn).
+  static ContactStrip from_samples(std::array<std::deque<Sample>, kNumLegs> rows);
 
  private:
   std::array<std::deque<Sample>, kNumLegs> samples_;

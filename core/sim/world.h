@@ -37,8 +37,8 @@ struct WorldSettings {
 
 // A static box on the ground (a step, an obstacle) or a plank with its own friction.
 struct TerrainBox {
-  Vec3 center;                  // world [m]
-  Vec3 half_extents;            // [m]
+  Vec3 center = Vec3::Zero();        // world [m]
+  Vec3 half_extents = Vec3::Zero();  // [m]
   double yaw_rad = 0.0;
   double friction = 0.8;
   bool is_plank = false;        // drawn differently, typically low friction

@@ -43,14 +43,17 @@ class CliRender : public ::testing::Test {
 };
 
 TEST_F(CliRender, TwoSecondVideoDecodesToSixtyFramesAndRepeats) {
-  // The second run draws its frames on three threads (three OSMesa contexts taking frames
-  // in turn): the file must not change.
+  // The second run draws its frames in three child processes (three OSMesa contexts taking
+  // frames in turn), the first on this thread: the files must not change.
   const std::string args = "render --preset " + kPreset + " --seconds 2 --fps 30 --size 320x240 --quiet --out ";
-  auto r = run_pronk(args + path("a.mp4") + " --threads 1 --snapshot " + path("a.png") + " --snapshot-time 1");
+  auto r = run_pronk(args + path("a.mp4") + " --threads 1 --snapshot " + path("a.png") + " --snapshot-time 1" +
+                     " --contact-sheet " + path("a_sheet.png"));
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_pronk(args + path("b.mp4") + " --threads 3 --snapshot " + path("b.png") + " --snapshot-time 1");
+  r = run_pronk(args + path("b.mp4") + " --threads 3 --snapshot " + path("b.png") + " --snapshot-time 1" +
+                " --contact-sheet " + path("b_sheet.png"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(read_png(path("a.png")) == read_png(path("b.png")));
+  EXPECT_TRUE(read_png(path("a_sheet.png")) == read_png(path("b_sheet.png")));
   std::ifstream fa(path("a.mp4"), std::ios::binary), fb(path("b.mp4"), std::ios::binary);
   const std::string bytes_a((std::istreambuf_iterator<char>(fa)), {}), bytes_b((std::istreambuf_iterator<char>(fb)), {});
   EXPECT_GT(bytes_a.size(), 1000u);
@@ -72,7 +75,7 @@ TEST_F(CliRender, TwoSecondVideoDecodesToSixtyFramesAndRepeats) {
   // The robot walks: the first and last frames are not the same picture.
   EXPECT_FALSE(a.front() == a.back());
   // Only the finished files are left: no temporary names.
-  EXPECT_EQ(files().size(), 4u);
+  EXPECT_EQ(files().size(), 6u);
 }
 
 TEST_F(CliRender, SnapshotAndContactSheetArePngsOfTheirSize) {
