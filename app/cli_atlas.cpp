@@ -39,6 +39,8 @@ struct AtlasOptions {
   bool json = false;
   bool quiet = false;
   std::string figure;
+  std::string family;
+  double family_stress = 0.9;
 };
 
 std::string duration_text(double s) {
@@ -129,6 +131,7 @@ int run_atlas(const AtlasOptions& opt) {
     fs::create_directories(fs::path(opt.out) / "cells");
     fs::create_directories(fs::path(opt.out) / "presets");
     if (!opt.figure.empty()) io::check_writable(opt.figure);
+    if (!opt.family.empty()) io::check_writable(opt.family);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pronk atlas: %s\n", e.what());
     return 1;
@@ -199,6 +202,18 @@ int run_atlas(const AtlasOptions& opt) {
   }
   const auto doc = command::atlas_json(cells);
   io::write_file_atomically(fs::path(opt.out) / "atlas.json", doc.dump(2) + "\n");
+  if (!opt.family.empty()) {
+    try {
+      const auto family = command::atlas_family(cells, opt.family_stress, opt.out, opt.family);
+      io::write_file_atomically(opt.family, family.dump(2) + "\n");
+      if (!opt.quiet)
+        std::fprintf(stderr, "pronk atlas: wrote %s, %zu members (%s)\n", opt.family.c_str(), family["family"]["members"].size(),
+                     family["description"].get<std::string>().substr(family["description"].get<std::string>().rfind(": ") + 2).c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pronk atlas: %s\n", e.what());
+      return 1;
+    }
+  }
   if (!opt.figure.empty()) {
     try {
       draw_figure(doc, request.gaits, opt.figure);
@@ -244,6 +259,10 @@ void add_atlas_command(CLI::App& app) {
   cmd->add_flag("--no-stress", opt->no_stress, "Do not run pronk stress on each cell's best");
   cmd->add_flag("--json", opt->json, "Print {\"cells\": [...]} (keys in design.md)");
   cmd->add_option("--figure", opt->figure, "PNG of cost of transport against speed, one curve per gait");
+  cmd->add_option("--family", opt->family, "Write the automatic gait the atlas found: a family preset of the cheapest "
+                                           "feasible cell within the limits and robust at each speed (presets/auto.json's format)");
+  cmd->add_option("--family-stress", opt->family_stress, "Least stress score of a family member (default 0.9)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--quiet", opt->quiet, "No progress lines");
   cmd->callback([opt] { set_exit_status(run_atlas(*opt)); });
 }

@@ -157,6 +157,48 @@ AtlasCell run_atlas_cell(const model::RobotModel& robot, const preset::Preset& s
   return cell;
 }
 
+nlohmann::ordered_json atlas_family(const std::vector<AtlasCell>& cells, double min_stress,
+                                    const std::filesystem::path& atlas_dir, const std::filesystem::path& family_path) {
+  std::map<double, const AtlasCell*> best;   // by speed, rising
+  for (const AtlasCell& c : cells) {
+    const bool robust = c.stress_score ? *c.stress_score >= min_stress : min_stress <= 0.0;
+    if (!c.within_limits || !robust || c.preset.empty()) continue;   // within_limits: feasible as well
+    const auto it = best.find(c.speed_mps);
+    if (it == best.end() || c.cost_of_transport < it->second->cost_of_transport) best[c.speed_mps] = &c;
+  }
+  if (best.size() < 2) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "--family: %zu speed%s a feasible cell within the limits with a stress score of at least %.2f; "
+                  "a family needs two",
+                  best.size(), best.size() == 1 ? " has" : "s have", min_stress);
+    throw CommandError(buf);
+  }
+  namespace fs = std::filesystem;
+  const fs::path family_dir = fs::absolute(family_path).parent_path();
+  nlohmann::ordered_json members = nlohmann::ordered_json::array();
+  std::string names;
+  double top = 0.0;
+  for (const auto& [speed, c] : best) {
+    const fs::path preset = fs::absolute(atlas_dir / c->preset).lexically_normal();
+    members.push_back({{"preset", preset.lexically_relative(family_dir).generic_string()}, {"speed_mps", speed}});
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%s %.1f", names.empty() ? "" : ", ", c->gait.c_str(), speed);
+    names += buf;
+    top = std::max(top, speed);
+  }
+  char description[256];
+  std::snprintf(description, sizeof description,
+                "pronk atlas: the cheapest feasible gait within the limits at each speed, stress score at least %.2f; the command "
+                "ramps 0 -> %.1f m/s -> 0 over 40 s: ",
+                min_stress, top);
+  return {{"schema", 1},
+          {"name", family_path.stem().string()},
+          {"description", std::string(description) + names},
+          {"command", {{"gait", "auto"}, {"schedule", {{0, 0.0}, {20, top}, {40, 0.0}}}}},
+          {"family", {{"blend_strides", 1}, {"hysteresis", 0.1}, {"members", members}}}};
+}
+
 nlohmann::ordered_json cell_json(const AtlasCell& c) {
   using J = nlohmann::ordered_json;
   return {{"gait", c.gait},

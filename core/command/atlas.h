@@ -86,6 +86,16 @@ AtlasCell run_atlas_cell(const model::RobotModel& robot, const preset::Preset& s
                          double speed_mps, const AtlasRequest& request, const std::filesystem::path& preset_path,
                          const std::function<void(int evaluations, int budget)>& on_generation = {});
 
+// The automatic gait the atlas found (issue 12 item 5): a family preset whose members are,
+// at each speed, the cheapest feasible cell within the robot's limits that scored at least
+// `min_stress` in `pronk stress` (a cell not stressed counts only when min_stress is 0;
+// an automatic gait is to run on the robot), named by their preset
+// files relative to `family_path`'s folder; its command ramps 0 -> the top member's speed
+// -> 0 over 40 s with "gait": "auto". `atlas_dir` is the folder the cells' presets are
+// under. Throws CommandError when fewer than two speeds have such a cell.
+nlohmann::ordered_json atlas_family(const std::vector<AtlasCell>& cells, double min_stress,
+                                    const std::filesystem::path& atlas_dir, const std::filesystem::path& family_path);
+
 nlohmann::ordered_json cell_json(const AtlasCell& cell);
 // Throws CommandError naming `source` and the field.
 AtlasCell cell_from_json(const nlohmann::json& j, const std::string& source);

@@ -83,6 +83,53 @@ TEST(Atlas, AGaitsSweepEndsAfterTwoFallsInARow) {
   EXPECT_FALSE(pronk::command::cell_from_json(old, "old").skipped);
 }
 
+TEST(Atlas, TheFamilyIsTheCheapestRobustCellWithinTheLimitsAtEachSpeed) {
+  using pronk::command::AtlasCell;
+  const fs::path dir = fs::temp_directory_path() / ("pronk_atlas_family_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "run" / "presets");
+  // The cells' presets: shipped ones under the cells' names.
+  for (const char* name : {"trot_0.10", "trot_0.30", "flying_trot_0.30", "pace_0.30", "trot_0.50", "bound_0.50"})
+    fs::copy_file(fs::path(PRONK_SOURCE_DIR) / "presets" / (std::string(name).rfind("trot", 0) == 0 ? "trot.json" : "walking_trot.json"),
+                  dir / "run" / "presets" / (std::string(name) + ".json"));
+  auto cell = [](const char* gait, double v, double cot, double stress, bool within = true) {
+    char stem[64];
+    std::snprintf(stem, sizeof stem, "presets/%s_%.2f.json", gait, v);
+    return AtlasCell{gait, v, true, true, within, v, cot, 50, stress, stem, 120, 60};
+  };
+  const std::vector<AtlasCell> cells = {
+      cell("trot", 0.1, 0.20, 1.0),
+      cell("trot", 0.3, 0.30, 1.0),
+      cell("flying_trot", 0.3, 0.25, 0.85),        // cheaper, but not robust enough
+      cell("pace", 0.3, 0.10, 1.0, false),         // cheapest, but beyond the limits
+      cell("trot", 0.5, 0.22, 0.95),
+      cell("bound", 0.5, 0.21, 0.90),              // the cheapest robust one at 0.5
+  };
+  const fs::path out = dir / "auto.json";
+  const auto family = pronk::command::atlas_family(cells, 0.9, dir / "run", out);
+  const auto& members = family["family"]["members"];
+  ASSERT_EQ(members.size(), 3u);
+  EXPECT_EQ(members[0]["preset"], "run/presets/trot_0.10.json");
+  EXPECT_EQ(members[1]["preset"], "run/presets/trot_0.30.json");
+  EXPECT_EQ(members[2]["preset"], "run/presets/bound_0.50.json");
+  EXPECT_EQ(members[2]["speed_mps"].get<double>(), 0.5);
+  EXPECT_EQ(family["command"]["gait"], "auto");
+  EXPECT_EQ(family["command"]["schedule"][1][1].get<double>(), 0.5);   // ramps to the top member
+  // It is a preset pronk loads: its members resolve from its own folder.
+  std::ofstream(out) << family.dump(2);
+  const auto preset = pronk::preset::load(out);
+  ASSERT_EQ(preset.family.members.size(), 3u);
+  EXPECT_EQ(preset.name, "auto");
+  // With no robust cell at a second speed there is no family.
+  try {
+    pronk::command::atlas_family({cells[0], cells[4], cells[5]}, 0.99, dir / "run", out);
+    ADD_FAILURE() << "a family of one member";
+  } catch (const pronk::command::CommandError& e) {
+    EXPECT_NE(std::string(e.what()).find("a family needs two"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(CliAtlas, ASmallAtlasRunsResumesAndDrawsItsFigure) {
   const fs::path dir = fs::temp_directory_path() / ("pronk_atlas_" + std::to_string(::getpid()));
   fs::remove_all(dir);
