@@ -38,12 +38,13 @@ nlohmann::ordered_json stress_json(const std::string& preset, const rollout::Str
     J s;
     s["name"] = e.name;
     s["survived"] = e.survived;
-    s["fall_time_s"] = e.survived ? J(nullptr) : J(e.fall_time_s);
+    s["fall_time_s"] = e.fall_time_s < 0 ? J(nullptr) : J(e.fall_time_s);
     s["fall_reason"] = e.fall_reason;
     s["mean_speed_mps"] = e.mean_speed_mps;
     s["command_speed_mps"] = e.command_speed_mps;
     s["min_body_height_m"] = e.min_body_height_m;
     if (e.has_obstacle) s["obstacle_reached"] = e.obstacle_reached;
+    if (e.missed_obstacle) s["missed_obstacle"] = true;
     j["scenarios"].push_back(s);
   }
   return j;

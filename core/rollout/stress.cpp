@@ -92,7 +92,6 @@ StressReport run_stress(const model::RobotModel& model, const Setup& setup, cons
     const auto& m = results[i].metrics;
     StressEntry e;
     e.name = scenarios[i].name;
-    e.survived = !m.fell;
     e.fall_time_s = m.fell ? m.fall_time_s : -1.0;
     e.fall_reason = m.fall_reason;
     e.mean_speed_mps = m.mean_speed_mps;
@@ -100,6 +99,9 @@ StressReport run_stress(const model::RobotModel& model, const Setup& setup, cons
     e.min_body_height_m = m.body_height_m[0];
     e.has_obstacle = scenarios[i].terrain != TerrainKind::None;
     e.obstacle_reached = results[i].obstacle_reached;
+    e.missed_obstacle = !m.fell && e.has_obstacle && !e.obstacle_reached && m.command_speed_mps >= kMovingCommandMps;
+    if (e.missed_obstacle) e.fall_reason = "never reached the obstacle it was commanded to";
+    e.survived = !m.fell && !e.missed_obstacle;
     r.entries.push_back(e);
   }
   r.score = r.entries.empty() ? 0.0 : static_cast<double>(r.survived()) / static_cast<double>(r.entries.size());

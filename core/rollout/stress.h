@@ -42,9 +42,15 @@ struct StressOptions {
 std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& options,
                                    const model::RobotFigures& figures = {});
 
+// A gait commanded forward at least this fast that never reaches a scenario's obstacle has
+// not been tested by it: the scenario counts as failed ("missed"), not survived. (A gait in
+// place, commanded slower, is never going to reach it, and passes as before.)
+inline constexpr double kMovingCommandMps = 0.05;
+
 struct StressEntry {
   std::string name;
-  bool survived = false;
+  bool survived = false;            // no fall, and the obstacle reached if it was commanded there
+  bool missed_obstacle = false;     // no fall, but commanded forward it never reached the obstacle
   double fall_time_s = -1.0;
   std::string fall_reason;
   double mean_speed_mps = 0.0;

@@ -81,6 +81,32 @@ TEST(Scenario, StepUpIsReachedAndClimbed) {
   EXPECT_GT(r.metrics.body_height_m[1], 0.41 + 0.03);
 }
 
+TEST(StressSuite, AGaitCommandedForwardThatNeverReachesTheObstacleHasNotSurvivedIt) {
+  // The standing preset (all four feet always down) commanded forward: it does not fall and
+  // does not move, so it meets neither the step nor the plank. In place (no command) the
+  // same scenarios pass: there was nothing to reach.
+  rollout::Setup stand = preset::load(std::string(PRONK_SOURCE_DIR) + "/presets/stand.json").setup();
+  rollout::StressOptions o{4.0, 1, 1};
+  o.only = {"step_up_5cm", "slippery_plank", "nominal"};
+  const auto still = rollout::run_stress(starleth(), stand, o);
+  ASSERT_EQ(still.entries.size(), 3u);
+  for (const auto& e : still.entries) EXPECT_TRUE(e.survived) << e.name;
+  stand.command.forward_end_mps = 0.3;
+  const auto commanded = rollout::run_stress(starleth(), stand, o);
+  ASSERT_EQ(commanded.entries.size(), 3u);
+  for (const auto& e : commanded.entries) {
+    if (!e.has_obstacle) {
+      EXPECT_TRUE(e.survived) << e.name;   // nominal: no obstacle to miss
+      continue;
+    }
+    EXPECT_FALSE(e.survived) << e.name;
+    EXPECT_TRUE(e.missed_obstacle) << e.name;
+    EXPECT_LT(e.fall_time_s, 0.0) << e.name;   // it did not fall
+    EXPECT_NE(e.fall_reason.find("never reached the obstacle"), std::string::npos) << e.fall_reason;
+  }
+  EXPECT_NEAR(commanded.score, 1.0 / 3.0, 1e-12);
+}
+
 TEST(Scenario, PayloadAddsMassOffCentre) {
   const auto heavy = starleth().with_payload(3.0, {0.1, 0.06, 0.08});
   EXPECT_NEAR(heavy.total_mass(), starleth().total_mass() + 3.0, 1e-9);
