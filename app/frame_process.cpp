@@ -71,7 +71,7 @@ bool receive_head(int fd, std::uint64_t& length, Kind& kind, bool eof_ok) {
   return true;
 }
 
-bool receive_message(int fd, Kind& kind, std::vector<std::uint8_t>& data, bool eof_ok) {
+bool receive_message(int fd, Kind& kind, std::string& data, bool eof_ok) {
   std::uint64_t length = 0;
   if (!receive_head(fd, length, kind, eof_ok)) return false;
   data.resize(std::size_t(length));
@@ -116,7 +116,7 @@ void receive_frame(int fd, std::uint64_t length, DrawnFrame& frame) {
     FrameDrawer drawer(width, height, settings, overlay);
     const std::string name = render::gl_renderer_string();
     send_message(fd, Kind::Ready, name.data(), name.size());
-    std::vector<std::uint8_t> in;
+    std::string in;
     FrameJob job;
     DrawnFrame frame;
     Kind kind{};
@@ -173,9 +173,9 @@ DrawingProcess::DrawingProcess(int width, int height, const render::RenderSettin
   socket_ = fds[0];
   Kind kind{};
   try {
-    if (!receive_message(socket_, kind, frame_bytes_, true))
+    if (!receive_message(socket_, kind, message_bytes_, true))
       throw render::RenderError("a drawing process ended before it was ready");
-    const std::string text(frame_bytes_.begin(), frame_bytes_.end());
+    const std::string text(message_bytes_.begin(), message_bytes_.end());
     if (kind == Kind::Error) throw render::RenderError(text);
     if (kind != Kind::Ready) throw render::RenderError("a drawing process did not say it was ready");
     renderer_name_ = text;
@@ -200,9 +200,11 @@ void DrawingProcess::close_and_wait() {
 
 bool DrawingProcess::send(const FrameJob& job) {
   if (socket_ < 0) throw render::RenderError("the drawing process has ended");
+  job_bytes_.clear();
   encode_job(job, job_bytes_);
-  if (in_flight_ > 0 && job_bytes_.size() > kSendAheadBytes) return false;
-  send_message(socket_, Kind::Job, job_bytes_.data(), job_bytes_.size());
+  const std::string& bytes = job_bytes_.bytes();
+  if (in_flight_ > 0 && bytes.size() > kSendAheadBytes) return false;
+  send_message(socket_, Kind::Job, bytes.data(), bytes.size());
   ++in_flight_;
   return true;
 }
@@ -215,9 +217,9 @@ void DrawingProcess::receive(DrawnFrame& out) {
   std::uint64_t length = 0;
   if (!receive_head(socket_, length, kind, true)) throw render::RenderError("a drawing process ended while drawing");
   if (kind == Kind::Frame) return receive_frame(socket_, length, out);
-  frame_bytes_.resize(std::size_t(length));
-  if (length > 0) receive_all(socket_, frame_bytes_.data(), frame_bytes_.size(), false);
-  if (kind == Kind::Error) throw render::RenderError(std::string(frame_bytes_.begin(), frame_bytes_.end()));
+  message_bytes_.resize(std::size_t(length));
+  if (length > 0) receive_all(socket_, message_bytes_.data(), message_bytes_.size(), false);
+  if (kind == Kind::Error) throw render::RenderError(std::string(message_bytes_.begin(), message_bytes_.end()));
   throw render::RenderError("a drawing process sent something other than a frame");
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frame_job.h"
+#include "io/byte_wire.h"
 #include "model/robot_model.h"
 #include "render/scene_renderer.h"
 
@@ -60,7 +61,8 @@ class DrawingProcess {
   int in_flight_ = 0;   // jobs sent whose frames are not received yet
   pid_t pid_ = -1;
   std::string renderer_name_;
-  std::vector<std::uint8_t> job_bytes_, frame_bytes_;
+  io::ByteWriter job_bytes_;
+  std::string message_bytes_;   // a message other than a frame (readiness, an error)
 };
 
 }  // namespace pronk::app

@@ -6,60 +6,6 @@
 
 namespace pronk::parallel {
 
-void WireWriter::f64(double v) {
-  char b[sizeof v];
-  std::memcpy(b, &v, sizeof v);
-  bytes_.append(b, sizeof v);
-}
-
-void WireWriter::u64(std::uint64_t v) {
-  char b[sizeof v];
-  std::memcpy(b, &v, sizeof v);
-  bytes_.append(b, sizeof v);
-}
-
-void WireWriter::text(std::string_view s) {
-  u64(s.size());
-  bytes_.append(s);
-}
-
-void WireWriter::f64s(const std::vector<double>& v) {
-  u64(v.size());
-  for (double x : v) f64(x);
-}
-
-std::string_view WireReader::take(std::size_t n) {
-  if (n > bytes_.size() - at_) throw WireError("a farm message ended early (damaged, or sent by another pronk build)");
-  const auto out = bytes_.substr(at_, n);
-  at_ += n;
-  return out;
-}
-
-double WireReader::f64() {
-  double v;
-  std::memcpy(&v, take(sizeof v).data(), sizeof v);
-  return v;
-}
-
-std::uint64_t WireReader::u64() {
-  std::uint64_t v;
-  std::memcpy(&v, take(sizeof v).data(), sizeof v);
-  return v;
-}
-
-std::string WireReader::text() {
-  const std::uint64_t n = u64();
-  return std::string(take(n));
-}
-
-std::vector<double> WireReader::f64s() {
-  const std::uint64_t n = u64();
-  if (n > (bytes_.size() - at_) / sizeof(double)) throw WireError("a farm message holds a damaged list of numbers");
-  std::vector<double> v(n);
-  for (auto& x : v) x = f64();
-  return v;
-}
-
 // A setup is its visit() scalars, the list the preset file and the optimizer share; only
 // the knot counts (which set how many scalars there are) go first.
 void write_setup(WireWriter& w, const rollout::Setup& s) {

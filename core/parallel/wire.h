@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "io/byte_wire.h"
 #include "rollout/batch.h"
 
 namespace pronk::parallel {
@@ -27,33 +28,12 @@ struct WireError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class WireWriter {
- public:
-  void f64(double v);
-  void u64(std::uint64_t v);
-  void text(std::string_view s);
-  void f64s(const std::vector<double>& v);
-  const std::string& bytes() const { return bytes_; }
-  std::string take() { return std::move(bytes_); }
-
- private:
-  std::string bytes_;
-};
+using WireWriter = io::ByteWriter;
 
 // Reads what a WireWriter wrote, in the same order; throws WireError past the end.
-class WireReader {
+class WireReader : public io::ByteReader<WireError> {
  public:
-  explicit WireReader(std::string_view bytes) : bytes_(bytes) {}
-  double f64();
-  std::uint64_t u64();
-  std::string text();
-  std::vector<double> f64s();
-  bool at_end() const { return at_ == bytes_.size(); }
-
- private:
-  std::string_view take(std::size_t n);
-  std::string_view bytes_;
-  std::size_t at_ = 0;
+  explicit WireReader(std::string_view bytes) : io::ByteReader<WireError>(bytes, "a farm message") {}
 };
 
 void write_setup(WireWriter& w, const rollout::Setup& s);

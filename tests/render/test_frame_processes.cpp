@@ -61,10 +61,10 @@ FrameJob rich_job(int index) {
 
 TEST(FrameWire, AJobCrossesUnchanged) {
   const FrameJob job = rich_job(3);
-  std::vector<std::uint8_t> bytes, again;
+  io::ByteWriter bytes, again;
   encode_job(job, bytes);
   FrameJob back;
-  decode_job(bytes, &robot(), back);
+  decode_job(bytes.bytes(), &robot(), back);
   EXPECT_EQ(back.index, 3);
   EXPECT_EQ(back.scene.robot, &robot());
   EXPECT_TRUE(back.scene.base_pose.matrix() == job.scene.base_pose.matrix());
@@ -92,24 +92,24 @@ TEST(FrameWire, AJobCrossesUnchanged) {
   }
   EXPECT_EQ(back.info.strip, nullptr);   // the drawer points it at its own strip
   encode_job(back, again);
-  EXPECT_TRUE(again == bytes);
+  EXPECT_TRUE(again.bytes() == bytes.bytes());
   // A scene without a robot stays without one.
   FrameJob bare = job;
   bare.scene.robot = nullptr;
+  bytes.clear();
   encode_job(bare, bytes);
-  decode_job(bytes, &robot(), back);
+  decode_job(bytes.bytes(), &robot(), back);
   EXPECT_EQ(back.scene.robot, nullptr);
 }
 
 TEST(FrameWire, AShortOrLongMessageIsAnError) {
-  std::vector<std::uint8_t> bytes;
-  encode_job(rich_job(0), bytes);
+  io::ByteWriter w;
+  encode_job(rich_job(0), w);
+  std::string bytes = w.bytes();
   FrameJob back;
-  for (std::size_t cut : {std::size_t{0}, std::size_t{3}, bytes.size() / 2, bytes.size() - 1}) {
-    std::vector<std::uint8_t> part(bytes.begin(), bytes.begin() + std::ptrdiff_t(cut));
-    EXPECT_THROW(decode_job(part, &robot(), back), render::RenderError) << cut;
-  }
-  bytes.push_back(0);
+  for (std::size_t cut : {std::size_t{0}, std::size_t{3}, bytes.size() / 2, bytes.size() - 1})
+    EXPECT_THROW(decode_job(bytes.substr(0, cut), &robot(), back), render::RenderError) << cut;
+  bytes.push_back('\0');
   EXPECT_THROW(decode_job(bytes, &robot(), back), render::RenderError);
 }
 
