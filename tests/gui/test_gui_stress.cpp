@@ -76,16 +76,20 @@ TEST_F(GuiStress, TheButtonRunsTheSuiteInTheBackgroundAndTheTableShowsItsReport)
     const rollout::StressEntry &want = direct.entries[i], &got = snap.report->entries[i];
     EXPECT_EQ(got.name, want.name);
     EXPECT_EQ(got.survived, want.survived) << want.name;
+    EXPECT_EQ(got.missed_obstacle, want.missed_obstacle) << want.name;
     EXPECT_EQ(got.fall_time_s, want.fall_time_s) << want.name;
     EXPECT_EQ(got.mean_speed_mps, want.mean_speed_mps) << want.name;
     EXPECT_EQ(got.min_body_height_m, want.min_body_height_m) << want.name;
     // What the row shows: the name, the verdict, when it fell, the speed ... and why.
     const auto row = app().item_text("stress.row." + want.name);
     ASSERT_TRUE(row) << want.name << " is not in the table";
+    // A scenario not survived either fell (with its time) or missed its obstacle (no time).
     char fell[32] = "-", speed[32];
-    if (!want.survived) std::snprintf(fell, sizeof fell, "%.2f s", want.fall_time_s);
+    if (want.fall_time_s >= 0) std::snprintf(fell, sizeof fell, "%.2f s", want.fall_time_s);
+    EXPECT_EQ(want.fall_time_s >= 0, !want.survived && !want.missed_obstacle) << want.name;
     std::snprintf(speed, sizeof speed, "%.3f m/s", want.mean_speed_mps);
-    const std::string start = want.name + " | " + (want.survived ? "survived" : "FELL") + " | " + fell + " | " + speed;
+    const std::string verdict = want.survived ? "survived" : (want.missed_obstacle ? "MISSED" : "FELL");
+    const std::string start = want.name + " | " + verdict + " | " + fell + " | " + speed;
     EXPECT_EQ(row->substr(0, start.size()), start);
     if (!want.fall_reason.empty()) {
       EXPECT_TRUE(row->ends_with(" | " + want.fall_reason)) << *row;
