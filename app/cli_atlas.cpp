@@ -206,9 +206,13 @@ int run_atlas(const AtlasOptions& opt) {
     try {
       const auto family = command::atlas_family(cells, opt.family_stress, opt.out, opt.family);
       io::write_file_atomically(opt.family, family.dump(2) + "\n");
-      if (!opt.quiet)
-        std::fprintf(stderr, "pronk atlas: wrote %s, %zu members (%s)\n", opt.family.c_str(), family["family"]["members"].size(),
-                     family["description"].get<std::string>().substr(family["description"].get<std::string>().rfind(": ") + 2).c_str());
+      if (!opt.quiet) {
+        std::string members;
+        for (const auto& m : family["family"]["members"])
+          members += (members.empty() ? "" : ", ") + fs::path(m["preset"].get<std::string>()).stem().string();
+        std::fprintf(stderr, "pronk atlas: wrote %s, %zu members (%s)\n", opt.family.c_str(),
+                     family["family"]["members"].size(), members.c_str());
+      }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "pronk atlas: %s\n", e.what());
       return 1;

@@ -41,13 +41,10 @@ void print_table(const std::string& preset, const rollout::StressReport& r, doub
   std::printf("%-20s %-9s %9s %10s %10s %9s  %s\n", "scenario", "result", "fell at", "speed", "command", "min z",
               "reason");
   for (const auto& e : r.entries) {
-    std::string note = e.fall_reason;
-    if (e.has_obstacle && !e.obstacle_reached) note = note.empty() ? "(did not reach the obstacle)" : note;
     char fell[32] = "-";
     if (e.fall_time_s >= 0) std::snprintf(fell, sizeof fell, "%.2f s", e.fall_time_s);
-    std::printf("%-20s %-9s %9s %8.3f m/s %6.3f m/s %7.3f m  %s\n", e.name.c_str(),
-                e.survived ? "survived" : (e.missed_obstacle ? "MISSED" : "FELL"),
-                fell, e.mean_speed_mps, e.command_speed_mps, e.min_body_height_m, note.c_str());
+    std::printf("%-20s %-9s %9s %8.3f m/s %6.3f m/s %7.3f m  %s\n", e.name.c_str(), e.verdict(), fell,
+                e.mean_speed_mps, e.command_speed_mps, e.min_body_height_m, e.reason().c_str());
   }
   std::printf("\nscore    %d / %zu = %.3f\n", r.survived(), r.entries.size(), r.score);
 }

@@ -56,10 +56,13 @@ bool receive_all(int fd, void* data, std::size_t n, bool eof_ok) {
   return true;
 }
 
-void send_message(int fd, Kind kind, const void* data, std::size_t n) {
-  const std::uint64_t length = n;
+void send_head(int fd, std::uint64_t length, Kind kind) {
   send_all(fd, &length, sizeof length);
   send_all(fd, &kind, sizeof kind);
+}
+
+void send_message(int fd, Kind kind, const void* data, std::size_t n) {
+  send_head(fd, n, kind);
   if (n > 0) send_all(fd, data, n);
 }
 
@@ -71,11 +74,16 @@ bool receive_head(int fd, std::uint64_t& length, Kind& kind, bool eof_ok) {
   return true;
 }
 
+// The `length` bytes after a message's head.
+void receive_body(int fd, std::uint64_t length, std::string& data) {
+  data.resize(std::size_t(length));
+  if (length > 0) receive_all(fd, data.data(), data.size(), false);
+}
+
 bool receive_message(int fd, Kind& kind, std::string& data, bool eof_ok) {
   std::uint64_t length = 0;
   if (!receive_head(fd, length, kind, eof_ok)) return false;
-  data.resize(std::size_t(length));
-  if (length > 0) receive_all(fd, data.data(), data.size(), false);
+  receive_body(fd, length, data);
   return true;
 }
 
@@ -86,9 +94,7 @@ void send_frame(int fd, DrawnFrame& frame) {
   const std::vector<Span> buffers = frame_buffers(frame);
   std::uint64_t length = sizeof header;
   for (const Span& b : buffers) length += b.size;
-  const Kind kind = Kind::Frame;
-  send_all(fd, &length, sizeof length);
-  send_all(fd, &kind, sizeof kind);
+  send_head(fd, length, Kind::Frame);
   send_all(fd, &header, sizeof header);
   for (const Span& b : buffers)
     if (b.size > 0) send_all(fd, b.data, b.size);
@@ -175,10 +181,9 @@ DrawingProcess::DrawingProcess(int width, int height, const render::RenderSettin
   try {
     if (!receive_message(socket_, kind, message_bytes_, true))
       throw render::RenderError("a drawing process ended before it was ready");
-    const std::string text(message_bytes_.begin(), message_bytes_.end());
-    if (kind == Kind::Error) throw render::RenderError(text);
+    if (kind == Kind::Error) throw render::RenderError(message_bytes_);
     if (kind != Kind::Ready) throw render::RenderError("a drawing process did not say it was ready");
-    renderer_name_ = text;
+    renderer_name_ = message_bytes_;
   } catch (...) {
     close_and_wait();
     throw;
@@ -217,9 +222,8 @@ void DrawingProcess::receive(DrawnFrame& out) {
   std::uint64_t length = 0;
   if (!receive_head(socket_, length, kind, true)) throw render::RenderError("a drawing process ended while drawing");
   if (kind == Kind::Frame) return receive_frame(socket_, length, out);
-  message_bytes_.resize(std::size_t(length));
-  if (length > 0) receive_all(socket_, message_bytes_.data(), message_bytes_.size(), false);
-  if (kind == Kind::Error) throw render::RenderError(std::string(message_bytes_.begin(), message_bytes_.end()));
+  receive_body(socket_, length, message_bytes_);
+  if (kind == Kind::Error) throw render::RenderError(message_bytes_);
   throw render::RenderError("a drawing process sent something other than a frame");
 }
 
@@ -237,12 +241,6 @@ double DrawingProcess::cpu_s() const {
   for (int i = 3; i <= 15 && fields >> field; ++i)
     if (i >= 14) ticks += std::atof(field.c_str());
   return ticks / double(::sysconf(_SC_CLK_TCK));
-}
-
-void DrawingProcess::draw(const FrameJob& job, DrawnFrame& out) {
-  if (in_flight_ > 0) throw render::RenderError("draw() with frames in flight: receive() them first");
-  send(job);
-  receive(out);
 }
 
 }  // namespace pronk::app

@@ -43,8 +43,6 @@ class DrawingProcess {
   // The frame of the oldest job sent and not yet received, into `out` (reusing its
   // memory). Throws RenderError with the child's error, or if the child ended.
   void receive(DrawnFrame& out);
-  // send() then receive().
-  void draw(const FrameJob& job, DrawnFrame& out);
 
   // CPU time the child has used so far [s] (its /proc stat; 0 where that cannot be read).
   double cpu_s() const;

@@ -57,14 +57,12 @@ struct FrameWorkers::Impl {
 
   // Thread k draws frames k, k + count, k + 2 count, ... in its own context.
   void draw(int k) {
-    FrameDrawer* drawer = nullptr;
-    std::unique_ptr<FrameDrawer> own;
+    std::unique_ptr<FrameDrawer> drawer;
     {
       // Contexts start one at a time: the GL loader fills process-wide function pointers.
       static std::mutex startup;
       std::lock_guard one_at_a_time(startup);
-      own = std::make_unique<FrameDrawer>(width, height, settings, overlay);
-      drawer = own.get();
+      drawer = std::make_unique<FrameDrawer>(width, height, settings, overlay);
       std::lock_guard lock(mutex);
       if (k == 0) renderer_name = render::gl_renderer_string();
       ++ready;

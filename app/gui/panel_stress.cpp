@@ -27,10 +27,7 @@ std::array<std::string, 7> row_cells(const rollout::StressEntry& e) {
   std::snprintf(speed, sizeof speed, "%.3f m/s", e.mean_speed_mps);
   std::snprintf(command, sizeof command, "%.3f m/s", e.command_speed_mps);
   std::snprintf(min_z, sizeof min_z, "%.3f m", e.min_body_height_m);
-  // Surviving a step by never reaching it is no proof of robustness: say so.
-  std::string reason = e.fall_reason;
-  if (reason.empty() && e.has_obstacle && !e.obstacle_reached) reason = "(did not reach the obstacle)";
-  return {e.name, e.survived ? "survived" : (e.missed_obstacle ? "MISSED" : "FELL"), fell, speed, command, min_z, reason};
+  return {e.name, e.verdict(), fell, speed, command, min_z, e.reason()};
 }
 
 }  // namespace

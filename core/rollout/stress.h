@@ -58,6 +58,13 @@ struct StressEntry {
   double min_body_height_m = 0.0;
   bool has_obstacle = false;
   bool obstacle_reached = false;
+
+  // What a table shows: "survived", "MISSED" or "FELL", and why (a gait in place that
+  // survived without reaching the obstacle says so).
+  const char* verdict() const { return survived ? "survived" : (missed_obstacle ? "MISSED" : "FELL"); }
+  std::string reason() const {
+    return fall_reason.empty() && has_obstacle && !obstacle_reached ? "(did not reach the obstacle)" : fall_reason;
+  }
 };
 
 struct StressReport {
