@@ -23,6 +23,10 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
     const double u_step = rng.uniform(), u_up = rng.uniform(), u_h = rng.uniform(), u_plank = rng.uniform();
     const double noise_seed = std::floor(rng.uniform() * 1e6) + 1;
     const double u_kind = rng.uniform();
+    if (s.obstacle_share_max > 0) {
+      const double lo = std::min(s.obstacle_share_min, s.obstacle_share_max);
+      sc.place.path_share = lo + rng.uniform() * (s.obstacle_share_max - lo);
+    }
     if (noise_scale > 0) {
       sc.sensor_noise = true;
       sc.noise_scale = noise_scale;

@@ -50,6 +50,12 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   // 1: every second roll-out (k odd) runs in the other engine (Bullet <-> MuJoCo), so that a
   // gait cannot lean on one engine's contact model (issue 11); 0: all in the setup's.
   double cross_engine = 0;
+  // Where a step or a plank stands: at a share of the commanded path drawn in [min, max]
+  // for each roll-out. With one fixed place (both 0: the stress suite's 0.35) a gait can
+  // learn where its feet land at the edge, and then meets a step one stride later
+  // unprepared. Setting it adds a draw per roll-out, so runs without it draw as before.
+  double obstacle_share_min = 0;
+  double obstacle_share_max = 0;
   bool operator==(const ScenarioSampling&) const = default;
 
   template <class Self, class F>
@@ -72,6 +78,8 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     f(std::string_view("nominal_flight_min"), s.nominal_flight_min, param::with_typical(closed(0.0, 1.0), 0.0, 0.3));
     f(std::string_view("feasibility_weight"), s.feasibility_weight, param::with_typical(closed(0.0, 1e6), 0.0, 2000.0));
     f(std::string_view("cross_engine"), s.cross_engine, closed(0.0, 1.0));
+    f(std::string_view("obstacle_share_min"), s.obstacle_share_min, closed(0.0, 1.0));
+    f(std::string_view("obstacle_share_max"), s.obstacle_share_max, closed(0.0, 1.0));
   }
 };
 

@@ -34,6 +34,16 @@ void read_optimization(const Json& j, Preset& p, std::vector<FieldError>& errors
       read_fields(v, "optimization.weights.", o.weights, Fields::Optional, errors);
     } else if (key == "scenarios") {
       read_fields(v, "optimization.scenarios.", o.scenarios, Fields::Optional, errors);
+      // A drawn range needs its lower end at most its upper end.
+      auto ordered = [&](const char* lower, double lo, const char* upper, double hi) {
+        if (lo > hi)
+          errors.push_back({path + "." + lower, path + "." + lower + ": " + param::Range::format(lo) +
+                                                    ", expected at most " + upper + " (" + param::Range::format(hi) + ")"});
+      };
+      ordered("friction_min", o.scenarios.friction_min, "friction_max", o.scenarios.friction_max);
+      if (o.scenarios.obstacle_share_max > 0)
+        ordered("obstacle_share_min", o.scenarios.obstacle_share_min, "obstacle_share_max",
+                o.scenarios.obstacle_share_max);
     } else if (key == "targets") {
       read_fields(v, "optimization.targets.", o.targets, Fields::Optional, errors);
     } else if (key == "curriculum") {

@@ -231,6 +231,16 @@ TEST(Preset, OptimizationSectionRoundTripsAndIsChecked) {
   const auto typo = errors_of(with_gait(R"("optimization": {"evaluatoins": 5})"));
   ASSERT_EQ(typo.size(), 1u);
   EXPECT_NE(typo[0].find("optimization.evaluatoins is not a known field"), std::string::npos);
+  // A drawn range upside down is one error naming both ends.
+  EXPECT_EQ(errors_of(with_gait(R"("optimization": {"scenarios": {"friction_min": 0.9, "friction_max": 0.4}})")),
+            std::vector<std::string>{"optimization.scenarios.friction_min: 0.9, expected at most friction_max (0.4)"});
+  EXPECT_EQ(errors_of(with_gait(
+                R"("optimization": {"scenarios": {"obstacle_share_min": 0.6, "obstacle_share_max": 0.2}})")),
+            std::vector<std::string>{"optimization.scenarios.obstacle_share_min: 0.6, expected at most obstacle_share_max (0.2)"});
+  EXPECT_EQ(preset::parse(with_gait(R"("optimization": {"scenarios": {"obstacle_share_min": 0.2, "obstacle_share_max": 0.6}})"),
+                          "x")
+                .optimization.scenarios.obstacle_share_max,
+            0.6);
 }
 
 TEST(Preset, SaveToAMissingFolderIsOneClearError) {

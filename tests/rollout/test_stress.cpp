@@ -169,6 +169,35 @@ TEST(RobustSampling, SameScenariosForTheSameSeedAndGeneration) {
   EXPECT_DOUBLE_EQ(optimize::robust_cost({1.0, 2.0, 6.0}, 0.5), 3.0 + 0.5 * 3.0);
 }
 
+// Obstacle placement drawn per roll-out when asked: within the range, varying, the same for
+// the same seed; the first roll-out's other draws are those of a run without it, and
+// without it every obstacle stands at the suite's place.
+TEST(RobustSampling, ObstaclePlaceIsDrawnInItsRangeWhenAsked) {
+  optimize::ScenarioSampling s;
+  s.rollouts = 6;
+  for (int g = 0; g < 4; ++g)
+    for (const auto& sc : optimize::sample_scenarios(s, walking_trot(), 3, g, 1.0, 1.0))
+      EXPECT_EQ(sc.place.path_share, rollout::PathPlace{}.path_share);
+  const auto fixed = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  s.obstacle_share_min = 0.2;
+  s.obstacle_share_max = 0.6;
+  const auto drawn = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  ASSERT_EQ(drawn.size(), 6u);
+  EXPECT_EQ(drawn[0].noise_seed, fixed[0].noise_seed);
+  EXPECT_EQ(drawn[0].terrain, fixed[0].terrain);
+  double lo = 1, hi = 0;
+  for (int g = 0; g < 4; ++g)
+    for (const auto& sc : optimize::sample_scenarios(s, walking_trot(), 3, g, 1.0, 1.0)) {
+      EXPECT_GE(sc.place.path_share, 0.2);
+      EXPECT_LE(sc.place.path_share, 0.6);
+      lo = std::min(lo, sc.place.path_share);
+      hi = std::max(hi, sc.place.path_share);
+    }
+  EXPECT_GT(hi - lo, 0.2) << "24 draws spread over the range";
+  const auto again = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(again[k].place.path_share, drawn[k].place.path_share);
+}
+
 // The feasibility term: a gait that shuffles, walks backwards, crouches or loses its flight
 // pays per m/s, metre and flight share short, a gait that runs as commanded pays nothing.
 TEST(RobustSampling, FeasibilityPenalisesShufflingAndCrouchingOnly) {
