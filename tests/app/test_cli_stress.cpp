@@ -75,7 +75,7 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
-                                                              "fast_trot", "a1/trot", "a1/bound"),
+                                                              "fast_trot", "pace", "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
                          [](const auto& info) {
                            std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);

@@ -65,14 +65,15 @@ TEST(Presets, TransverseGallopKeepsItsLagsAndFlight) {
 }
 
 TEST(Presets, RediscoveredFlyingTrotFliesMoreThanItsStartWithinTheRobotsLimits) {
-  // Issue 10: re-discovered under the real actuation and estimator from the running trot.
+  // Issue 10: re-discovered under the real actuation and estimator from the running trot,
+  // then taken off its joint stops by hand (docs/results.md, session 12).
   const auto p = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "start" /
                               "flying_trot_robust_start.json");
   const auto start = rollout::run_rollout(starleth(), p.setup(), {20.0, true}).metrics;
   const auto best = run_preset("flying_trot");
   ASSERT_FALSE(start.fell) << start.fall_reason;
   ASSERT_FALSE(best.fell) << best.fall_reason;
-  EXPECT_GT(best.flight_fraction, 1.15 * start.flight_fraction);   // measured 12.0 % against 9.4 %
+  EXPECT_GT(best.flight_fraction, 1.15 * start.flight_fraction);   // measured 12.3 % against 9.4 %
   EXPECT_GT(best.flight_fraction_zero_force, 0.04);
   EXPECT_NEAR(best.steady_speed_mps, 0.25, 0.1 * 0.25);
   EXPECT_LE(best.peak_torque_nm, 20.5);
