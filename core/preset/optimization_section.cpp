@@ -41,9 +41,9 @@ void read_optimization(const Json& j, Preset& p, std::vector<FieldError>& errors
                                                     ", expected at most " + upper + " (" + param::Range::format(hi) + ")"});
       };
       ordered("friction_min", o.scenarios.friction_min, "friction_max", o.scenarios.friction_max);
-      if (o.scenarios.obstacle_share_max > 0)
-        ordered("obstacle_share_min", o.scenarios.obstacle_share_min, "obstacle_share_max",
-                o.scenarios.obstacle_share_max);
+      // A lower end given without an upper end (0: off) would be ignored: say so instead.
+      ordered("obstacle_share_min", o.scenarios.obstacle_share_min, "obstacle_share_max",
+              o.scenarios.obstacle_share_max);
     } else if (key == "targets") {
       read_fields(v, "optimization.targets.", o.targets, Fields::Optional, errors);
     } else if (key == "curriculum") {

@@ -237,6 +237,8 @@ TEST(Preset, OptimizationSectionRoundTripsAndIsChecked) {
   EXPECT_EQ(errors_of(with_gait(
                 R"("optimization": {"scenarios": {"obstacle_share_min": 0.6, "obstacle_share_max": 0.2}})")),
             std::vector<std::string>{"optimization.scenarios.obstacle_share_min: 0.6, expected at most obstacle_share_max (0.2)"});
+  EXPECT_EQ(errors_of(with_gait(R"("optimization": {"scenarios": {"obstacle_share_min": 0.3}})")),
+            std::vector<std::string>{"optimization.scenarios.obstacle_share_min: 0.3, expected at most obstacle_share_max (0)"});
   EXPECT_EQ(preset::parse(with_gait(R"("optimization": {"scenarios": {"obstacle_share_min": 0.2, "obstacle_share_max": 0.6}})"),
                           "x")
                 .optimization.scenarios.obstacle_share_max,
