@@ -58,7 +58,8 @@ TEST(CliStress, BadInputIsOneClearError) {
 
 // The presets that pass the whole suite today, in each engine (issue 11: a gait must not
 // lean on Bullet); issue 10 tracks the rest (docs/results.md). a1/*: the Unitree A1's
-// gaits (their "robot" field picks the robot, and its disturbances).
+// gaits (their "robot" field picks the robot, and its disturbances). auto: the automatic
+// gait's first 10 s, the static walk speeding up and its change to the trot.
 class FullyRobustPreset : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
@@ -75,7 +76,7 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
-                                                              "fast_trot", "pace", "a1/trot", "a1/bound"),
+                                                              "fast_trot", "pace", "auto", "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
                          [](const auto& info) {
                            std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
