@@ -147,7 +147,7 @@ void Simulation::begin_transition(const GaitChange& change) {
 void Simulation::follow_family(double dt) {
   const gait::GaitClock& clock = controller_.motion_generator().clock();
   if (clock.pending() || clock.in_transition()) {   // one blend at a time
-    // While the gait class changes the command waits: a static walk's stride takes 2.5 s,
+    // While the gait class changes the command waits: a static walk's stride takes 1.8-2.5 s,
     // and a ramp that went on through the wait for LF's touch-down and the blend would
     // drive the old gait well past the speed it was picked for.
     if (family_switching_) command_origin_s_ += dt;
