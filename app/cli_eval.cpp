@@ -141,6 +141,8 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
   for (const auto& g : gaits_seen) seen += (seen.empty() ? "" : " -> ") + g;
   std::printf("gaits      %s (the classes the measured footfalls ran, in order)\n", seen.empty() ? "none measured" : seen.c_str());
   std::printf("transport  cost of transport %.3f (positive work / (m g distance))\n", m.cost_of_transport);
+  std::printf("friction   needs a friction coefficient of %.3f (95 %% of the loaded feet's |F_t| / F_n)\n",
+              m.required_friction);
   std::printf("\n%-4s %12s %10s %14s %10s %8s\n", "leg", "duty factor", "(planned)", "touch-down lag", "(planned)",
               "steps");
   for (int leg = 0; leg < 4; ++leg) {
@@ -195,6 +197,7 @@ void print_both(const std::string& source, const rollout::RolloutMetrics& b, con
     row(name.c_str(), b.legs[leg].touchdown_lag, m.legs[leg].touchdown_lag, "%.3f");
   }
   row("cost of transport", b.cost_of_transport, m.cost_of_transport, "%.3f");
+  row("required friction", b.required_friction, m.required_friction, "%.3f");
   row("body height min [m]", b.body_height_m[0], m.body_height_m[0], "%.3f");
   row("body height max [m]", b.body_height_m[1], m.body_height_m[1], "%.3f");
   row("peak power [W]", b.peak_power_w, m.peak_power_w, "%.0f");

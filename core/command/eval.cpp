@@ -86,6 +86,7 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
   j["hop_height_m"] = m.hop_height_m;
   j["foot_clearance_m"] = m.foot_clearance_m;
   j["cost_of_transport"] = m.cost_of_transport;
+  j["required_friction"] = m.required_friction;
   j["estimator"] = {{"velocity_rms_mps", m.estimate_velocity_rms_mps},
                     {"position_drift_m", m.estimate_position_drift_m},
                     {"height_error_m", m.estimate_height_error_m},

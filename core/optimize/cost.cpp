@@ -60,6 +60,8 @@ CostBreakdown rollout_cost(const rollout::RolloutMetrics& m, double planned_seco
     if (f.touchdowns_s.empty()) footfall_error += 0.25;
   }
   add("footfall", w.footfall, footfall_error);
+  const double friction_excess = std::max(0.0, m.required_friction - targets.required_friction_max);
+  add("required_friction", w.required_friction, friction_excess * friction_excess);
   return c;
 }
 

@@ -5,7 +5,8 @@
 // limit, mechanical power above 150 W, torque clamping, joint position limits and falls.
 // Gait-specific terms (Section IV): the pronk's body apex height per stride against a
 // target, rewards for body and foot height and for long strides (the flying trot), and
-// tracking of the commanded forward speed.
+// tracking of the commanded forward speed. And one the paper lacks: the friction the
+// gait needs above a bound (RolloutMetrics::required_friction).
 //
 // A roll-out that falls or diverges gets the fall term: large and finite, larger the
 // earlier it fell, so CMA-ES can still rank failed candidates.
@@ -38,6 +39,9 @@ struct CostWeights : param::Visitable<CostWeights> {
   // duty-factor error and the squared touch-down lag error (fractions of a cycle), so an
   // optimized gait stays the gait its diagram says.
   double footfall = 0.0;
+  // (required friction - targets.required_friction_max)^2 when the gait needs more
+  // friction than that: a gait that lives on its friction slides on a wet patch.
+  double required_friction = 0.0;
   bool operator==(const CostWeights&) const = default;
 
   // What visit() walks (param::Visitable).
@@ -60,12 +64,14 @@ struct CostWeights : param::Visitable<CostWeights> {
     f(std::string_view("flight_reward"), s.flight_reward, w);
     f(std::string_view("speed_tracking"), s.speed_tracking, w);
     f(std::string_view("footfall"), s.footfall, w);
+    f(std::string_view("required_friction"), s.required_friction, w);
   }
 };
 
 struct CostTargets : param::Visitable<CostTargets> {
   double foot_apex_m = 0.09;          // desired swing clearance (starleth.md's apex)
   double body_apex_m = 0.5;           // pronk hop target: base height at the top [m]
+  double required_friction_max = 0.2; // friction the gait may need before it costs
   bool operator==(const CostTargets&) const = default;
 
   // What visit() walks (param::Visitable).
@@ -73,6 +79,7 @@ struct CostTargets : param::Visitable<CostTargets> {
   static void visit_impl(Self& s, F& f) {
     f(std::string_view("foot_apex_m"), s.foot_apex_m, param::with_typical(param::closed(0.0, 0.5), 0.02, 0.2));
     f(std::string_view("body_apex_m"), s.body_apex_m, param::with_typical(param::closed(0.0, 2.0), 0.3, 0.8));
+    f(std::string_view("required_friction_max"), s.required_friction_max, param::with_typical(param::closed(0.0, 2.0), 0.1, 0.5));
   }
 };
 

@@ -157,6 +157,7 @@ void write_result(WireWriter& w, const rollout::ScenarioResult& res) {
   w.f64(m.body_height_m[1]);
   w.f64(m.flight_fraction);
   w.f64(m.mean_stride_s);
+  w.f64(m.required_friction);
   const rollout::EffortIntegrals& e = m.effort;
   for (double v : {e.torque_squared, e.positive_work_j, e.torque_rate, e.joint_speed_excess, e.power_excess,
                    e.clamped_time_s, e.joint_limit_time_s})
@@ -187,6 +188,7 @@ rollout::ScenarioResult read_result(WireReader& r) {
   m.body_height_m[1] = r.f64();
   m.flight_fraction = r.f64();
   m.mean_stride_s = r.f64();
+  m.required_friction = r.f64();
   rollout::EffortIntegrals& e = m.effort;
   for (double* v : {&e.torque_squared, &e.positive_work_j, &e.torque_rate, &e.joint_speed_excess, &e.power_excess,
                     &e.clamped_time_s, &e.joint_limit_time_s})

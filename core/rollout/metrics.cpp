@@ -15,6 +15,12 @@ namespace {
 // A foot that leaves the ground for less than this is bouncing, not swinging: the contact
 // goes on and no new footfall is counted.
 constexpr double kMinFlightOfFoot = 0.02;   // [s]
+// A foot counts as loaded for the required friction from this share of the robot's
+// weight: below it, at touch-down and lift-off, a small tangential force gives ratios that
+// no ground has to supply.
+constexpr double kLoadedFootShare = 0.1;
+constexpr double kFrictionBin = 0.005;
+constexpr double kFrictionPercentile = 0.95;
 
 double wrap01(double x) { return x - std::floor(x); }
 double mean_of(const std::vector<double>& v) {
@@ -40,7 +46,8 @@ MetricsRecorder::MetricsRecorder(const model::RobotModel& model, const Setup& se
       dt_(setup.simulation.time_step_s),
       warmup_s_(warmup_cycles * setup.gait.cycle_fore_s),
       cycle_s_(setup.gait.cycle_fore_s),
-      steady_from_s_(setup.command.ramp_end_s(setup.gait.cycle_fore_s) + setup.gait.cycle_fore_s) {
+      steady_from_s_(setup.command.ramp_end_s(setup.gait.cycle_fore_s) + setup.gait.cycle_fore_s),
+      loaded_foot_n_(kLoadedFootShare * model.total_mass() * 9.81) {
   m_.body_height_m = {1e9, -1e9};
   m_.pitch_rad = {1e9, -1e9};
   m_.roll_rad = {1e9, -1e9};
@@ -188,6 +195,12 @@ void MetricsRecorder::record(const MetricsSample& x) {
     }
     in_contact_[leg] = c;
     if (evaluated && c) stance_s_[leg] += dt_;
+    const Eigen::Vector3d& f_foot = s.feet[leg].force;
+    if (evaluated && c && f_foot.z() >= loaded_foot_n_) {
+      const double ratio = f_foot.head<2>().norm() / f_foot.z();
+      const auto bin = static_cast<std::size_t>(std::min(ratio / kFrictionBin, double(friction_histogram_.size() - 1)));
+      ++friction_histogram_[bin];
+    }
   }
   if (evaluated) {
     if (evaluated_s_ == 0.0) start_evaluated_ = p;
@@ -244,6 +257,15 @@ RolloutMetrics MetricsRecorder::finish(const MetricsEnd& end, double wall_second
   const double travelled = (end_evaluated_ - start_evaluated_).head<2>().norm();
   const double weight_n = model_->total_mass() * 9.81;
   m.cost_of_transport = travelled > 0.05 ? positive_work_j_ / (weight_n * travelled) : 0.0;
+  const long loaded = std::accumulate(friction_histogram_.begin(), friction_histogram_.end(), 0L);
+  long below = 0;
+  for (std::size_t bin = 0; bin < friction_histogram_.size() && loaded > 0; ++bin) {
+    below += friction_histogram_[bin];
+    if (below >= kFrictionPercentile * static_cast<double>(loaded)) {
+      m.required_friction = static_cast<double>(bin + 1) * kFrictionBin;   // the bin's upper edge
+      break;
+    }
+  }
   const double total_s = end.total_time_s;
   m.real_time_factor = wall_seconds > 0 ? total_s / wall_seconds : 0.0;
 

@@ -70,6 +70,11 @@ struct RolloutMetrics {
   double estimate_heading_error_rad = 0.0;
   // Positive mechanical work of all joints / (m g distance travelled): dimensionless.
   double cost_of_transport = 0.0;
+  // The friction coefficient the gait needs (biomechanics' "required coefficient of
+  // friction"): the 95th percentile of |F_t| / F_n over the evaluated samples of every
+  // loaded foot (F_n at least kLoadedFootShare of the robot's weight). Ground with less
+  // friction than this, a wet plank, makes the feet slide.
+  double required_friction = 0.0;
   std::array<LegFootfalls, 4> legs;
   double peak_joint_speed_radps = 0.0;
   double peak_power_w = 0.0;
@@ -127,12 +132,16 @@ class MetricsRecorder {
   Eigen::Vector3d start_;
   double heading0_ = 0.0;
   double evaluated_s_ = 0.0, flight_s_ = 0.0, flight_zero_s_ = 0.0, positive_work_j_ = 0.0, command_sum_ = 0.0, tracking_sum_ = 0.0, tracking_s_ = 0.0;
-  double steady_from_s_ = 0.0, steady_s_ = 0.0, steady_speed_sum_ = 0.0, steady_command_sum_ = 0.0;
+  double steady_from_s_ = 0.0;
+  double loaded_foot_n_ = 0.0;
+  double steady_s_ = 0.0, steady_speed_sum_ = 0.0, steady_command_sum_ = 0.0;
   double steady_yaw_sum_ = 0.0, steady_yaw_command_sum_ = 0.0, steady_ground_speed_sum_ = 0.0;
   std::array<double, 4> last_liftoff_s_{};
   std::array<double, 4> stance_s_{};
   std::array<bool, 4> in_contact_{};
   std::array<double, 4> swing_apex_{};
+  // |F_t| / F_n of loaded feet in bins of kFrictionBin (the last bin holds everything above).
+  std::array<long, 400> friction_histogram_{};
   model::JointVector last_tau_ = model::JointVector::Zero();
   // This stride's centre of mass: highest, and sum and time while in support.
   double stride_com_apex_ = -1e9, stride_support_sum_ = 0.0, stride_support_s_ = 0.0;

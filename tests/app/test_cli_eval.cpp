@@ -25,10 +25,13 @@ TEST(CliEval, JsonHasTheHonestMetrics) {
   const auto r = run_pronk("eval --preset " + preset("pronk") + " --seconds 4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"cost_of_transport", "hop_height_m", "simulation_only", "estimator"})
+  for (const char* key : {"cost_of_transport", "hop_height_m", "required_friction", "simulation_only", "estimator"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["hop_height_m"].get<double>(), 0.01);   // a pronk hops
   EXPECT_GT(j["cost_of_transport"].get<double>(), 0.0);
+  // It lands and pushes off nearly straight down: some friction, far less than the ground's.
+  EXPECT_GT(j["required_friction"].get<double>(), 0.01);
+  EXPECT_LT(j["required_friction"].get<double>(), 0.4);
 }
 
 TEST(CliEval, TraceWritesOneRowPerControlTick) {

@@ -76,7 +76,8 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
-                                                              "fast_trot", "pace", "auto", "a1/trot", "a1/bound"),
+                                                              "fast_trot", "pace", "running_trot", "flying_trot", "auto",
+                                                              "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
                          [](const auto& info) {
                            std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
@@ -107,7 +108,7 @@ TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
-                         ::testing::Values("walking_trot", "trot", "static_walk", "pronk"));
+                         ::testing::Values("walking_trot", "trot", "static_walk", "pronk", "flying_trot"));
 
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.

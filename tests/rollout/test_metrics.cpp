@@ -151,3 +151,38 @@ TEST(MetricsOnASyntheticTrot, ABounceShorterThanTwentyMillisecondsIsNoNewFootfal
   EXPECT_NEAR(m.legs[0].touchdowns_s[0], 2.1, 1e-9);
   EXPECT_EQ(m.legs[0].liftoffs_s.size(), 1u);
 }
+
+// The required friction: LF's |F_t| / F_n runs evenly over [0, 0.4) (so its 95th
+// percentile is 0.38); the other feet touch with 15 N, below the loaded-foot share of the
+// weight, and a ratio of 1 that must not count.
+TEST(MetricsOnASyntheticTrot, RequiredFrictionIsThe95thPercentileOfTheLoadedFeetsRatio) {
+  rollout::Setup setup = setup_with(0.5, 0.5, 0.5, 0.5);
+  ASSERT_GT(0.1 * starleth().total_mass() * 9.81, 15.0);
+  ASSERT_LT(0.1 * starleth().total_mass() * 9.81, 60.0);
+  rollout::MetricsRecorder rec(starleth(), setup);
+  sim::RobotState s;
+  for (int leg = 0; leg < 4; ++leg) {
+    s.feet[leg].contact = true;
+    s.feet[leg].force = leg == 0 ? Eigen::Vector3d(0, 0, 60) : Eigen::Vector3d(15, 0, 15);
+  }
+  for (long i = 0; i < 5000; ++i) {
+    const double ratio = 0.4 * static_cast<double>(i % 400) / 400.0;
+    s.feet[0].force.head<2>() = 60.0 * ratio * Eigen::Vector2d(0.6, 0.8);   // any direction
+    rollout::MetricsSample x;
+    x.gait_time_s = i * kDt;
+    x.state = &s;
+    rec.record(x);
+  }
+  const auto m = rec.finish(rollout::MetricsEnd{}, 1.0);
+  EXPECT_NEAR(m.required_friction, 0.38, 0.006);
+  // Nothing loaded: nothing required.
+  rollout::MetricsRecorder none(starleth(), setup);
+  for (long i = 0; i < 2000; ++i) {
+    rollout::MetricsSample x;
+    x.gait_time_s = i * kDt;
+    x.state = &s;
+    s.feet[0].force = Eigen::Vector3d(15, 0, 15);
+    none.record(x);
+  }
+  EXPECT_EQ(none.finish(rollout::MetricsEnd{}, 1.0).required_friction, 0.0);
+}

@@ -73,8 +73,11 @@ TEST(Presets, RediscoveredFlyingTrotFliesMoreThanItsStartWithinTheRobotsLimits) 
   const auto best = run_preset("flying_trot");
   ASSERT_FALSE(start.fell) << start.fall_reason;
   ASSERT_FALSE(best.fell) << best.fall_reason;
-  EXPECT_GT(best.flight_fraction, 1.15 * start.flight_fraction);   // measured 12.3 % against 9.4 %
+  EXPECT_GT(best.flight_fraction, 1.15 * start.flight_fraction);   // measured 14.4 % against 9.4 %
   EXPECT_GT(best.flight_fraction_zero_force, 0.04);
+  // Its hips at 0.47 m let the knees carry the load with the forces upright (session 14):
+  // it needs less friction than the suite's slippery plank gives (measured 0.105).
+  EXPECT_LT(best.required_friction, 0.2);
   EXPECT_NEAR(best.steady_speed_mps, 0.25, 0.1 * 0.25);
   EXPECT_LE(best.peak_torque_nm, 20.5);
   EXPECT_LE(best.peak_joint_speed_radps, 10.0);
@@ -115,10 +118,13 @@ TEST(Presets, WalkingTrotTracksTheCommandedSpeed) {
 TEST(Presets, RunningTrotHasFlightPhases) {
   const auto m = run_preset("running_trot");
   ASSERT_FALSE(m.fell);
-  // Planned: two flight phases of (0.5 - 0.43) of a cycle each; measured 10.8 % of the
+  // Planned: two flight phases of (0.5 - 0.43) of a cycle each; measured 10.1 % of the
   // time (the hand-tuned start flew 8.9 %), kept by the robust refinement's flight term.
   EXPECT_GT(m.flight_fraction, 0.09);
   EXPECT_GT(m.flight_fraction_zero_force, 0.04);
+  // With hips at 0.46 / 0.45 m and the feet 3 cm under the body (session 14) it needs less
+  // friction than the slippery plank gives (measured 0.16; 0.37 at 0.43 / 0.44 m).
+  EXPECT_LT(m.required_friction, 0.2);
   EXPECT_NEAR(m.steady_speed_mps, 0.25, 0.25 * 0.25);
   EXPECT_LE(m.peak_torque_nm, 20.5);
   EXPECT_LE(m.peak_joint_speed_radps, 10.0);
