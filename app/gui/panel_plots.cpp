@@ -1,9 +1,11 @@
 // The plots tab: for a chosen joint, torque (desired and applied), speed and mechanical
 // power over the last seconds with the limits the paper's Fig. 5 shows (8 rad/s, 150 W for StarlETH; the robot's figures);
-// the body's height and pitch; the feet's measured contacts.
+// the body's height and pitch; the friction each loaded foot uses against the ground's;
+// the feet's measured contacts.
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -53,6 +55,8 @@ void GuiApp::draw_plots_panel() {
 
   const std::size_t n = samples.size();
   std::vector<float> t(n), td(n), ta(n), sp(n), pw(n), hz(n), pitch(n);
+  std::array<std::vector<float>, gait::kNumLegs> friction;
+  for (auto& f : friction) f.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const SignalSample& s = samples[i];
     t[i] = s.time_s;
@@ -62,15 +66,16 @@ void GuiApp::draw_plots_panel() {
     pw[i] = s.power[plot_joint_];
     hz[i] = s.body_height_m;
     pitch[i] = s.pitch_rad;
+    for (int leg = 0; leg < gait::kNumLegs; ++leg) friction[leg][i] = s.friction_use[leg];
   }
   PlotOptions o;
   o.x_max = n ? t.back() : 0.0f;
   o.x_min = o.x_max - float(live_->signals().window_s());
-  // Five plots and the contact strip share the panel's height.
+  // Six plots and the contact strip share the panel's height.
   const float avail = ImGui::GetContentRegionAvail().y;
   const float contact_h = 4 * 0.9f * fs + 1.6f * fs;
   const float gap = ImGui::GetStyle().ItemSpacing.y;
-  const float h = std::max(4.5f * fs, (avail - contact_h - 6 * gap) / 5.0f);
+  const float h = std::max(4.5f * fs, (avail - contact_h - 7 * gap) / 6.0f);
 
   const float effort = float(model_.joint(plot_joint_).effort_nm);
   const PlotSeries torque[] = {{t, td, IM_COL32(150, 190, 255, 255), "desired"},
@@ -95,6 +100,23 @@ void GuiApp::draw_plots_panel() {
   line_plot("body height [m]", ImVec2(0, h), height, {}, o);
   const PlotSeries pitch_s[] = {{t, pitch, IM_COL32(200, 200, 120, 255), ""}};
   line_plot("pitch [rad] (nose down +)", ImVec2(0, h), pitch_s, {}, o);
+  // What a foot asks of the ground: above the ground's friction it slides (a wet plank
+  // is 0.2; `pronk eval` reports the 95th percentile as the required friction).
+  std::array<PlotSeries, gait::kNumLegs> friction_s;
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    const Eigen::Vector4f& c = render::leg_colors()[leg];
+    friction_s[leg] = {t, friction[leg], IM_COL32(int(c.x() * 255), int(c.y() * 255), int(c.z() * 255), 230),
+                       gait::kLegNames[leg]};
+  }
+  const double ground_mu = live_->setup().simulation.ground_friction;
+  char mu_label[32];
+  std::snprintf(mu_label, sizeof mu_label, "ground %.2g", ground_mu);
+  const PlotLine mu_line[] = {{float(ground_mu), IM_COL32(220, 80, 60, 200), mu_label}};
+  PlotOptions friction_o = o;   // 0 .. just above the ground's friction: its line stays in view
+  friction_o.auto_y = false;
+  friction_o.y_min = 0.0f;
+  friction_o.y_max = std::max(1.0f, 1.15f * float(ground_mu));
+  line_plot("friction used", ImVec2(0, h), friction_s, mu_line, friction_o);
 
   // Contacts: one strip per foot, filled where the foot touched.
   const ImVec2 p0 = ImGui::GetCursorScreenPos();

@@ -1,5 +1,6 @@
 #include "gui/signal_history.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,7 +24,13 @@ void SignalHistory::offer(const sim::RobotState& s) {
   // Pitch about the body's y axis, positive nose down (right-handed, z up, x forward).
   const Eigen::Vector3d ax = s.base_pose.linear().col(0);
   x.pitch_rad = float(std::atan2(-ax.z(), std::hypot(ax.x(), ax.y())));
-  for (int leg = 0; leg < model::kNumLegs; ++leg) x.contact[leg] = s.feet[leg].contact;
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    const sim::FootState& f = s.feet[leg];
+    x.contact[leg] = f.contact;
+    const double ratio = f.force.head<2>().norm() / f.force.z();
+    // Shown up to 2 (no ground offers more); a non-finite force shows as that.
+    if (f.contact && f.force.z() >= loaded_foot_n_) x.friction_use[leg] = float(std::isfinite(ratio) ? std::min(ratio, 2.0) : 2.0);
+  }
   samples_.push_back(x);
   while (!samples_.empty() && samples_.front().time_s < x.time_s - window_s_) samples_.pop_front();
 }
@@ -38,6 +45,7 @@ std::string SignalHistory::csv() const {
         out += std::string(",") + leg + "_" + j + col;
   out += ",true_base_pos_z_m,true_pitch_rad";
   for (const char* leg : kLegs) out += std::string(",") + leg + "_contact";
+  for (const char* leg : kLegs) out += std::string(",") + leg + "_friction_use";
   out += "\n";
   char buf[32];
   auto add = [&](double v) {
@@ -56,6 +64,7 @@ std::string SignalHistory::csv() const {
     add(x.body_height_m);
     add(x.pitch_rad);
     for (bool c : x.contact) add(c ? 1.0 : 0.0);
+    for (float r : x.friction_use) add(r);
     out += "\n";
   }
   return out;

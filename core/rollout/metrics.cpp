@@ -197,9 +197,10 @@ void MetricsRecorder::record(const MetricsSample& x) {
     if (evaluated && c) stance_s_[leg] += dt_;
     const Eigen::Vector3d& f_foot = s.feet[leg].force;
     if (evaluated && c && f_foot.z() >= loaded_foot_n_) {
-      const double ratio = f_foot.head<2>().norm() / f_foot.z();
-      const auto bin = static_cast<std::size_t>(std::min(ratio / kFrictionBin, double(friction_histogram_.size() - 1)));
-      ++friction_histogram_[bin];
+      // A non-finite ratio (a diverging step) counts as the most friction there is.
+      const double ratio = f_foot.head<2>().norm() / f_foot.z(), last = double(friction_histogram_.size() - 1);
+      const double bin = std::isfinite(ratio) ? std::min(ratio / kFrictionBin, last) : last;
+      ++friction_histogram_[static_cast<std::size_t>(bin)];
     }
   }
   if (evaluated) {
