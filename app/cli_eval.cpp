@@ -141,8 +141,9 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
   for (const auto& g : gaits_seen) seen += (seen.empty() ? "" : " -> ") + g;
   std::printf("gaits      %s (the classes the measured footfalls ran, in order)\n", seen.empty() ? "none measured" : seen.c_str());
   std::printf("transport  cost of transport %.3f (positive work / (m g distance))\n", m.cost_of_transport);
-  std::printf("friction   needs a friction coefficient of %.3f (95 %% of the loaded feet's |F_t| / F_n)\n",
-              m.required_friction);
+  // 0.2: the suite's slippery plank, about a wet floor's friction.
+  std::printf("friction   needs a friction coefficient of %.3f (95 %% of the loaded feet's |F_t| / F_n)%s\n",
+              m.required_friction, m.required_friction > 0.2 ? "; above 0.2 (a wet floor) its feet will slide" : "");
   std::printf("\n%-4s %12s %10s %14s %10s %8s\n", "leg", "duty factor", "(planned)", "touch-down lag", "(planned)",
               "steps");
   for (int leg = 0; leg < 4; ++leg) {
