@@ -134,6 +134,8 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
               100 * m.flight_fraction, 100 * m.flight_fraction_zero_force, 100 * m.planned_flight_fraction);
   std::printf("hop        centre of mass %.3f m above its mean support height per stride; foot clearance %.3f m\n",
               m.hop_height_m, m.foot_clearance_m);
+  std::printf("hips       %+.3f m fore, %+.3f m hind against the plan in stance (mean of measured - planned)\n",
+              m.hip_height_error_m[0], m.hip_height_error_m[1]);
   std::printf("estimator  velocity error %.3f m/s RMS; at the end position drift %.3f m, height %+.3f m, heading %+.3f rad\n",
               m.estimate_velocity_rms_mps, m.estimate_position_drift_m, m.estimate_height_error_m,
               m.estimate_heading_error_rad);
@@ -199,6 +201,8 @@ void print_both(const std::string& source, const rollout::RolloutMetrics& b, con
   }
   row("cost of transport", b.cost_of_transport, m.cost_of_transport, "%.3f");
   row("required friction", b.required_friction, m.required_friction, "%.3f");
+  row("fore hips - plan [m]", b.hip_height_error_m[0], m.hip_height_error_m[0], "%+.3f");
+  row("hind hips - plan [m]", b.hip_height_error_m[1], m.hip_height_error_m[1], "%+.3f");
   row("body height min [m]", b.body_height_m[0], m.body_height_m[0], "%.3f");
   row("body height max [m]", b.body_height_m[1], m.body_height_m[1], "%.3f");
   row("peak power [W]", b.peak_power_w, m.peak_power_w, "%.0f");

@@ -87,6 +87,7 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
   j["foot_clearance_m"] = m.foot_clearance_m;
   j["cost_of_transport"] = m.cost_of_transport;
   j["required_friction"] = m.required_friction;
+  j["hip_height_error_m"] = {m.hip_height_error_m[0], m.hip_height_error_m[1]};
   j["estimator"] = {{"velocity_rms_mps", m.estimate_velocity_rms_mps},
                     {"position_drift_m", m.estimate_position_drift_m},
                     {"height_error_m", m.estimate_height_error_m},

@@ -62,6 +62,8 @@ CostBreakdown rollout_cost(const rollout::RolloutMetrics& m, double planned_seco
   add("footfall", w.footfall, footfall_error);
   const double friction_excess = std::max(0.0, m.required_friction - targets.required_friction_max);
   add("required_friction", w.required_friction, friction_excess * friction_excess);
+  const auto& hip = m.hip_height_error_m;
+  add("hip_height_tracking", w.hip_height_tracking, hip[0] * hip[0] + hip[1] * hip[1]);
   return c;
 }
 

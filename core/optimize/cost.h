@@ -6,7 +6,8 @@
 // Gait-specific terms (Section IV): the pronk's body apex height per stride against a
 // target, rewards for body and foot height and for long strides (the flying trot), and
 // tracking of the commanded forward speed. And one the paper lacks: the friction the
-// gait needs above a bound (RolloutMetrics::required_friction).
+// gait needs above a bound (RolloutMetrics::required_friction), and how far the hips
+// sag from their planned heights.
 //
 // A roll-out that falls or diverges gets the fall term: large and finite, larger the
 // earlier it fell, so CMA-ES can still rank failed candidates.
@@ -42,6 +43,9 @@ struct CostWeights : param::Visitable<CostWeights> {
   // (required friction - targets.required_friction_max)^2 when the gait needs more
   // friction than that: a gait that lives on its friction slides on a wet patch.
   double required_friction = 0.0;
+  // Sum over the pairs of the squared mean hip height error in stance [m^2]
+  // (RolloutMetrics::hip_height_error_m): a body that sags below its plan.
+  double hip_height_tracking = 0.0;
   bool operator==(const CostWeights&) const = default;
 
   // What visit() walks (param::Visitable).
@@ -65,6 +69,7 @@ struct CostWeights : param::Visitable<CostWeights> {
     f(std::string_view("speed_tracking"), s.speed_tracking, w);
     f(std::string_view("footfall"), s.footfall, w);
     f(std::string_view("required_friction"), s.required_friction, w);
+    f(std::string_view("hip_height_tracking"), s.hip_height_tracking, w);
   }
 };
 

@@ -158,6 +158,8 @@ void write_result(WireWriter& w, const rollout::ScenarioResult& res) {
   w.f64(m.flight_fraction);
   w.f64(m.mean_stride_s);
   w.f64(m.required_friction);
+  w.f64(m.hip_height_error_m[0]);
+  w.f64(m.hip_height_error_m[1]);
   const rollout::EffortIntegrals& e = m.effort;
   for (double v : {e.torque_squared, e.positive_work_j, e.torque_rate, e.joint_speed_excess, e.power_excess,
                    e.clamped_time_s, e.joint_limit_time_s})
@@ -189,6 +191,8 @@ rollout::ScenarioResult read_result(WireReader& r) {
   m.flight_fraction = r.f64();
   m.mean_stride_s = r.f64();
   m.required_friction = r.f64();
+  m.hip_height_error_m[0] = r.f64();
+  m.hip_height_error_m[1] = r.f64();
   rollout::EffortIntegrals& e = m.effort;
   for (double* v : {&e.torque_squared, &e.positive_work_j, &e.torque_rate, &e.joint_speed_excess, &e.power_excess,
                     &e.clamped_time_s, &e.joint_limit_time_s})

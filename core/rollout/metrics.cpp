@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "gait/diagram.h"
+#include "gait/legs.h"
 #include "rollout/attitude.h"
 
 namespace pronk::rollout {
@@ -68,6 +69,7 @@ void MetricsRecorder::record(const Simulation& sim) {
   x.state = &sim.state();
   x.command = sim.command();
   x.estimate = sim.ticked() ? &sim.measurement() : nullptr;
+  x.plan = sim.ticked() ? &sim.controller().last().plan : nullptr;
   x.controller_clamped = sim.actuators().state().controller_clamped;
   x.hardware_limited = sim.actuators().state().hardware_limited;
   record(x);
@@ -203,6 +205,17 @@ void MetricsRecorder::record(const MetricsSample& x) {
       ++friction_histogram_[static_cast<std::size_t>(bin)];
     }
   }
+  if (evaluated && x.plan) {
+    for (int leg = 0; leg < 4; ++leg) {
+      if (x.plan->legs[leg].state != gait::LegState::Stance) continue;
+      const int pair = gait::is_fore(leg) ? 0 : 1;
+      const double hip_z = (s.base_pose * model.leg(leg).joints[0].origin).z();
+      const double measured = hip_z - (s.feet[leg].position.z() - model.leg(leg).foot_radius_m);
+      const double planned = pair == 0 ? x.plan->body.hip_height_fore_m : x.plan->body.hip_height_hind_m;
+      hip_error_sum_[pair] += measured - planned;
+      ++hip_error_ticks_[pair];
+    }
+  }
   if (evaluated) {
     if (evaluated_s_ == 0.0) start_evaluated_ = p;
     end_evaluated_ = p;
@@ -254,6 +267,8 @@ RolloutMetrics MetricsRecorder::finish(const MetricsEnd& end, double wall_second
       estimate_samples_ > 0 ? std::sqrt(estimate_v2_sum_ / static_cast<double>(estimate_samples_)) : 0.0;
   m.flight_fraction_zero_force = evaluated_s_ > 0 ? flight_zero_s_ / evaluated_s_ : 0.0;
   m.hop_height_m = mean_of(m.hop_height_per_stride_m);
+  for (int pair = 0; pair < 2; ++pair)
+    m.hip_height_error_m[pair] = hip_error_ticks_[pair] > 0 ? hip_error_sum_[pair] / static_cast<double>(hip_error_ticks_[pair]) : 0.0;
   m.foot_clearance_m = mean_of(m.foot_apex_per_swing_m);
   const double travelled = (end_evaluated_ - start_evaluated_).head<2>().norm();
   const double weight_n = model_->total_mass() * 9.81;

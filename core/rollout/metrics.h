@@ -75,6 +75,11 @@ struct RolloutMetrics {
   // loaded foot (F_n at least kLoadedFootShare of the robot's weight). Ground with less
   // friction than this, a wet plank, makes the feet slide.
   double required_friction = 0.0;
+  // How well the body holds its planned hip heights (issue 10): per pair (fore, hind) the
+  // mean of measured minus planned hip height over the control ticks of each of its legs
+  // in planned stance (in flight nothing holds a height). Measured: the leg's HAA joint
+  // over its foot's ground (the foot centre less its radius) [m].
+  std::array<double, 2> hip_height_error_m{};
   std::array<LegFootfalls, 4> legs;
   double peak_joint_speed_radps = 0.0;
   double peak_power_w = 0.0;
@@ -94,6 +99,7 @@ struct MetricsSample {
   const sim::RobotState* state = nullptr;      // the truth
   motion::Command command;
   const control::Measurement* estimate = nullptr;   // the controller's input at a control tick; else null
+  const motion::MotionPlan* plan = nullptr;         // the controller's plan at a control tick; else null
   std::array<bool, model::kNumJoints> controller_clamped{};   // the actuators' flags of this step
   std::array<bool, model::kNumJoints> hardware_limited{};
 };
@@ -142,6 +148,8 @@ class MetricsRecorder {
   std::array<double, 4> swing_apex_{};
   // |F_t| / F_n of loaded feet in bins of kFrictionBin (the last bin holds everything above).
   std::array<long, 400> friction_histogram_{};
+  std::array<double, 2> hip_error_sum_{};
+  std::array<long, 2> hip_error_ticks_{};
   model::JointVector last_tau_ = model::JointVector::Zero();
   // This stride's centre of mass: highest, and sum and time while in support.
   double stride_com_apex_ = -1e9, stride_support_sum_ = 0.0, stride_support_s_ = 0.0;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +27,8 @@ TEST(CliEval, JsonHasTheHonestMetrics) {
   const auto r = run_pronk("eval --preset " + preset("pronk") + " --seconds 4 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"cost_of_transport", "hop_height_m", "required_friction", "simulation_only", "estimator"})
+  for (const char* key : {"cost_of_transport", "hop_height_m", "required_friction", "hip_height_error_m", "simulation_only",
+                          "estimator"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["hop_height_m"].get<double>(), 0.01);   // a pronk hops
   EXPECT_GT(j["cost_of_transport"].get<double>(), 0.0);
@@ -249,16 +252,37 @@ TEST(CliEvalTransitions, AnAutomaticGaitIsNoThenTarget) {
   EXPECT_NE(r.err.find("is an automatic gait (a family of presets): optimize its members"), std::string::npos) << r.err;
 }
 
+namespace {
+
+// The touch-down lags [FL, PL, HL] a preset runs on its own in an engine (20 s).
+std::array<double, 3> own_lags(const char* name, const char* engine) {
+  const auto r = run_pronk("eval --preset " + preset(name) + " --engine " + engine + " --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto legs = nlohmann::json::parse(r.out)["legs"];
+  const double rf = legs["RF"]["touchdown_lag"], lh = legs["LH"]["touchdown_lag"], rh = legs["RH"]["touchdown_lag"];
+  return {rf, lh, rh - lh - std::floor(rh - lh)};
+}
+
+double circular_distance(double a, double b) {
+  const double d = std::abs(a - b) - std::floor(std::abs(a - b));
+  return std::min(d, 1.0 - d);
+}
+
+}  // namespace
+
 // Walking trot -> bound and bound -> walking trot at four moments each, in both engines
-// and both ways of re-phasing into the bound, without a fall, reaching the new pattern.
-// Out of the bound the legs must spread (the default): keeping LF's rhythm falls every
-// time, and so does trot -> bound -> trot in Bullet in 4 of 12 roll-outs (docs/results.md).
+// and both ways of re-phasing into the bound, without a fall, reaching the new pattern:
+// its diagram, or the lags it runs on its own in that engine (the walking trot's hind pair
+// lands 0.05 of a cycle late in MuJoCo, on its own too). Out of the bound the legs must
+// spread (the default): keeping LF's rhythm falls every time, and so does trot -> bound
+// -> trot in Bullet in 4 of 12 roll-outs (docs/results.md).
 TEST(CliEvalTransitions, IntoAndOutOfTheBoundWithoutAFall) {
   struct Change {
     const char *from, *to, *how;
   } changes[] = {{"walking_trot", "bound", ""}, {"walking_trot", "bound", ":keep"}, {"bound", "walking_trot", ""}};
   for (const char* engine : {"bullet", "mujoco"}) {
     for (const auto& c : changes) {
+      const std::array<double, 3> own = own_lags(c.to, engine);
       for (int k : {0, 3, 6, 9}) {
         const double at = 4.0 + 0.37 * k;
         char args[512];
@@ -274,8 +298,13 @@ TEST(CliEvalTransitions, IntoAndOutOfTheBoundWithoutAFall) {
         EXPECT_EQ(j["transitions"][0]["rephase"], *c.how ? "keep_lf" : "spread");
         // The new pattern is reached: some stride after the blend is on its diagram.
         bool arrived = false;
-        for (const auto& s : j["transitions"][0]["strides"])
-          arrived |= !s["worst_error"].is_null() && s["worst_error"].get<double>() < 0.05;
+        for (const auto& s : j["transitions"][0]["strides"]) {
+          if (s["worst_error"].is_null()) continue;
+          bool as_on_its_own = true;
+          for (int i = 0; i < 3; ++i)
+            as_on_its_own &= !s["lags"][i].is_null() && circular_distance(s["lags"][i].get<double>(), own[i]) < 0.02;
+          arrived |= s["worst_error"].get<double>() < 0.05 || as_on_its_own;
+        }
         EXPECT_TRUE(arrived) << where;
       }
     }

@@ -45,6 +45,7 @@ rollout::RolloutMetrics rich_metrics() {
   m.flight_fraction = next();
   m.mean_stride_s = next();
   m.required_friction = 0.3 + next();   // above the cost's default bound, so its term is on
+  m.hip_height_error_m = {-next(), next()};
   m.effort = {next(), next(), next(), next(), next(), next(), next(), next()};
   m.foot_apex_per_swing_m = {next(), next(), next()};
   m.body_apex_per_stride_m = {next(), next()};

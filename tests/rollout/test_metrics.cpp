@@ -186,3 +186,42 @@ TEST(MetricsOnASyntheticTrot, RequiredFrictionIsThe95thPercentileOfTheLoadedFeet
   }
   EXPECT_EQ(none.finish(rollout::MetricsEnd{}, 1.0).required_friction, 0.0);
 }
+
+// The hip heights against the plan: only legs in planned stance count, each as its HAA
+// joint over its own foot's ground; a swing foot in the air changes nothing.
+TEST(MetricsOnASyntheticTrot, HipHeightErrorIsMeasuredAgainstThePlanInStance) {
+  rollout::Setup setup = setup_with(0.5, 0.5, 0.5, 0.5);
+  rollout::MetricsRecorder rec(starleth(), setup);
+  motion::MotionPlan plan;
+  plan.body.hip_height_fore_m = 0.40;
+  plan.body.hip_height_hind_m = 0.38;
+  const bool stance[4] = {true, false, false, true};   // LF and RH down
+  for (int leg = 0; leg < 4; ++leg) plan.legs[leg].state = stance[leg] ? gait::LegState::Stance : gait::LegState::Swing;
+  sim::RobotState s;
+  s.base_pose = Eigen::Isometry3d::Identity();
+  s.base_pose.translation() = Eigen::Vector3d(0, 0, 0.42);
+  const double ground = 0.05;   // on a 5 cm step: heights are over the feet's ground
+  for (int leg = 0; leg < 4; ++leg) {
+    s.feet[leg].contact = stance[leg];
+    s.feet[leg].force = Eigen::Vector3d(0, 0, stance[leg] ? 60.0 : 0.0);
+    s.feet[leg].position = Eigen::Vector3d(0, 0, stance[leg] ? ground + starleth().leg(leg).foot_radius_m : 0.2);
+  }
+  for (long i = 0; i < 3000; ++i) {
+    rollout::MetricsSample x;
+    x.gait_time_s = i * kDt;
+    x.state = &s;
+    x.plan = i % 2 == 0 ? &plan : nullptr;   // a control tick every other step
+    rec.record(x);
+  }
+  const auto m = rec.finish(rollout::MetricsEnd{}, 1.0);
+  const double lf_hip = 0.42 + starleth().leg(0).joints[0].origin.z() - ground;
+  const double rh_hip = 0.42 + starleth().leg(3).joints[0].origin.z() - ground;
+  EXPECT_NEAR(m.hip_height_error_m[0], lf_hip - 0.40, 1e-9);
+  EXPECT_NEAR(m.hip_height_error_m[1], rh_hip - 0.38, 1e-9);
+  // No plan seen: no error claimed.
+  rollout::MetricsRecorder none(starleth(), setup);
+  rollout::MetricsSample x;
+  x.state = &s;
+  none.record(x);
+  EXPECT_EQ(none.finish(rollout::MetricsEnd{}, 1.0).hip_height_error_m[0], 0.0);
+}

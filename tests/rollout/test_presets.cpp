@@ -84,6 +84,23 @@ TEST(Presets, RediscoveredFlyingTrotFliesMoreThanItsStartWithinTheRobotsLimits) 
   EXPECT_LE(best.peak_power_w, 180.0);
 }
 
+// Issue 10: the bound holds its planned hip heights in stance (within 3 cm on average,
+// where the crouched bound before session 14 ran 8-9 cm below them) and its touch-down lags
+// (0.05 of a cycle), flies, and needs far less friction than the 0.64 of that bound.
+TEST(Presets, TheBoundKeepsItsHipHeightsAndLags) {
+  const auto m = run_preset("bound");
+  ASSERT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_LT(std::abs(m.hip_height_error_m[0]), 0.03) << "fore hips, mean error in stance";
+  EXPECT_LT(std::abs(m.hip_height_error_m[1]), 0.03) << "hind hips, mean error in stance";
+  for (int leg = 0; leg < 4; ++leg)
+    EXPECT_LT(phase_distance(m.legs[leg].touchdown_lag, m.legs[leg].planned_touchdown_lag), 0.05) << model::kLegNames[leg];
+  EXPECT_GT(m.flight_fraction, 0.05);     // measured 6.8 %
+  EXPECT_LT(m.required_friction, 0.4);    // measured 0.305
+  EXPECT_LE(m.peak_joint_speed_radps, 10.0);
+  EXPECT_LE(m.peak_torque_nm, 20.5);
+  EXPECT_LE(m.peak_power_w, 180.0);
+}
+
 TEST(Presets, OptimizedPronkHopsAllFourLegsTogether) {
   const auto m = run_preset("pronk");
   ASSERT_FALSE(m.fell);
