@@ -207,7 +207,8 @@ void MetricsRecorder::record(const MetricsSample& x) {
   }
   if (evaluated && x.plan) {
     for (int leg = 0; leg < 4; ++leg) {
-      if (x.plan->legs[leg].state != gait::LegState::Stance) continue;
+      // A foot not yet down (a late touch-down) stands on no ground to measure from.
+      if (x.plan->legs[leg].state != gait::LegState::Stance || !contact[leg]) continue;
       const int pair = gait::is_fore(leg) ? 0 : 1;
       const double hip_z = (s.base_pose * model.leg(leg).joints[0].origin).z();
       const double measured = hip_z - (s.feet[leg].position.z() - model.leg(leg).foot_radius_m);
