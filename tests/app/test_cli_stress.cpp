@@ -76,7 +76,8 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
-                                                              "fast_trot", "pace", "running_trot", "flying_trot", "bound", "auto",
+                                                              "fast_trot", "pace", "running_trot", "flying_trot", "bound",
+                                                              "transverse_gallop", "auto",
                                                               "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
                          [](const auto& info) {

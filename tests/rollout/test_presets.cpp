@@ -49,18 +49,18 @@ INSTANTIATE_TEST_SUITE_P(Presets, HandTunedPreset, ::testing::Values("static_wal
 INSTANTIATE_TEST_SUITE_P(Optimized, HandTunedPreset,
                          ::testing::Values("flying_trot", "pronk", "bound", "pace", "running_trot"));
 
-// The gallop, re-tuned under the real actuation (issue 10), keeps its touch-down lags to
-// 0.05 of a cycle, but its measured stance runs 0.04-0.12 longer than planned (RF 0.53
-// against 0.41): that is a gap issue 10 still tracks, and this test holds it there.
+// The gallop grown from the bound (session 14): it keeps its touch-down lags to 0.05 of a
+// cycle and its duty factors to 0.06 (measured 0.046 at most), flies, and needs far less
+// friction than the 0.81 of the gallop before it (measured 0.285).
 TEST(Presets, TransverseGallopKeepsItsLagsAndFlight) {
   const auto m = run_preset("transverse_gallop");
   ASSERT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
-  EXPECT_GT(m.flight_fraction, 0.15);
+  EXPECT_GT(m.flight_fraction, 0.04);   // measured 6.7 %
+  EXPECT_LT(m.required_friction, 0.4);
   for (int leg = 0; leg < 4; ++leg) {
     const auto& f = m.legs[leg];
     EXPECT_LT(phase_distance(f.touchdown_lag, f.planned_touchdown_lag), 0.05) << model::kLegNames[leg];
-    EXPECT_GE(f.duty_factor, f.planned_duty_factor) << model::kLegNames[leg];
-    EXPECT_LT(f.duty_factor - f.planned_duty_factor, 0.13) << model::kLegNames[leg];
+    EXPECT_LT(std::abs(f.duty_factor - f.planned_duty_factor), 0.06) << model::kLegNames[leg];
   }
 }
 
