@@ -207,8 +207,7 @@ void MetricsRecorder::record(const MetricsSample& x) {
   }
   if (evaluated && x.plan) {
     for (int leg = 0; leg < 4; ++leg) {
-      // A foot not yet down (a late touch-down) stands on no ground to measure from.
-      if (x.plan->legs[leg].state != gait::LegState::Stance || !contact[leg]) continue;
+      if (x.plan->legs[leg].state != gait::LegState::Stance) continue;
       const int pair = gait::is_fore(leg) ? 0 : 1;
       const double hip_z = (s.base_pose * model.leg(leg).joints[0].origin).z();
       const double measured = hip_z - (s.feet[leg].position.z() - model.leg(leg).foot_radius_m);

@@ -77,8 +77,8 @@ struct RolloutMetrics {
   double required_friction = 0.0;
   // How well the body holds its planned hip heights (issue 10): per pair (fore, hind) the
   // mean of measured minus planned hip height over the control ticks of each of its legs
-  // in planned stance and in contact (in flight nothing holds a height). Measured: the
-  // leg's HAA joint over its foot's ground (the foot centre less its radius) [m].
+  // in planned stance (in flight nothing holds a height). Measured: the leg's HAA joint
+  // over its foot's ground (the foot centre less its radius) [m].
   std::array<double, 2> hip_height_error_m{};
   std::array<LegFootfalls, 4> legs;
   double peak_joint_speed_radps = 0.0;
