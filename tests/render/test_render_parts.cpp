@@ -93,8 +93,12 @@ TEST(Png, RoundTripsAndLeavesNoTemporaryFile) {
   const fs::path p = scratch("roundtrip.png");
   write_png(img, p);
   EXPECT_TRUE(read_png(p) == img);
+  // Its own temporary only: the folder is shared with tests that may be writing theirs
+  // (AtomicFile's) at this moment under ctest -j.
+  std::string own_temporary = ".";
+  own_temporary += p.filename().string() + ".partial";
   for (const auto& e : fs::directory_iterator(p.parent_path()))
-    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+    EXPECT_NE(e.path().filename().string().rfind(own_temporary, 0), 0u) << e.path();
   EXPECT_THROW(write_png(img, scratch("no/such/folder.png")), RenderError);
   EXPECT_THROW(read_png(scratch("missing.png")), RenderError);
 }
