@@ -9,7 +9,7 @@ if(TARGET pronk)
   add_dependencies(test_cli_stress pronk)
 endif()
 if(TARGET pronk)
-  pronk_add_test(test_cli_eval SOURCES app/test_cli_eval.cpp LIBS nlohmann_json::nlohmann_json)
+  pronk_add_test(test_cli_eval SOURCES app/test_cli_eval.cpp LIBS nlohmann_json::nlohmann_json pronk_gait)
   add_dependencies(test_cli_eval pronk)
 endif()
 # mpirun -np 1..3 against one process, killed workers, refused ranks (slow; OpenMPI).

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rollout/metrics.h"
+
 namespace pronk::gui {
 
 LiveSim::LiveSim(const model::RobotModel& model, const rollout::Setup& setup)
     : model_(model),
       sim_(std::make_unique<rollout::Simulation>(model, setup)),
-      // Loaded feet as `pronk eval`'s required friction counts them: 10 % of the weight.
-      signals_(4.0, 0.004, 0.1 * model.total_mass() * 9.81) {}
+      // Loaded feet as `pronk eval`'s required friction counts them.
+      signals_(4.0, 0.004, rollout::loaded_foot_force_n(model)) {}
 
 void LiveSim::physics_step() {
   sim_->world().set_base_push(acting_push());

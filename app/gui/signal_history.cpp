@@ -1,8 +1,9 @@
 #include "gui/signal_history.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "rollout/metrics.h"
 
 namespace pronk::gui {
 
@@ -25,11 +26,8 @@ void SignalHistory::offer(const sim::RobotState& s) {
   const Eigen::Vector3d ax = s.base_pose.linear().col(0);
   x.pitch_rad = float(std::atan2(-ax.z(), std::hypot(ax.x(), ax.y())));
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    const sim::FootState& f = s.feet[leg];
-    x.contact[leg] = f.contact;
-    const double ratio = f.force.head<2>().norm() / f.force.z();
-    // Shown up to 2 (no ground offers more); a non-finite force shows as that.
-    if (f.contact && f.force.z() >= loaded_foot_n_) x.friction_use[leg] = float(std::isfinite(ratio) ? std::min(ratio, 2.0) : 2.0);
+    x.contact[leg] = s.feet[leg].contact;
+    x.friction_use[leg] = float(rollout::friction_use(s.feet[leg], loaded_foot_n_).value_or(0.0));
   }
   samples_.push_back(x);
   while (!samples_.empty() && samples_.front().time_s < x.time_s - window_s_) samples_.pop_front();

@@ -20,7 +20,7 @@ struct SignalSample {
   float body_height_m = 0;
   float pitch_rad = 0;
   std::array<bool, model::kNumLegs> contact{};
-  // |F_t| / F_n of a foot carrying at least the loaded-foot force; 0 otherwise.
+  // rollout::friction_use of a foot carrying at least the loaded-foot force; 0 otherwise.
   std::array<float, model::kNumLegs> friction_use{};
 };
 

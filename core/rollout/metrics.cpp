@@ -16,11 +16,9 @@ namespace {
 // A foot that leaves the ground for less than this is bouncing, not swinging: the contact
 // goes on and no new footfall is counted.
 constexpr double kMinFlightOfFoot = 0.02;   // [s]
-// A foot counts as loaded for the required friction from this share of the robot's
-// weight: below it, at touch-down and lift-off, a small tangential force gives ratios that
-// no ground has to supply.
 constexpr double kLoadedFootShare = 0.1;
-constexpr double kFrictionBin = 0.005;
+constexpr double kMaxFrictionUse = 2.0;
+constexpr double kFrictionBin = 0.005;   // 400 bins up to kMaxFrictionUse
 constexpr double kFrictionPercentile = 0.95;
 
 double wrap01(double x) { return x - std::floor(x); }
@@ -38,6 +36,14 @@ double circular_mean(const std::vector<double>& phases) {
 
 }  // namespace
 
+std::optional<double> friction_use(const sim::FootState& foot, double loaded_n) {
+  if (!foot.contact || !(foot.force.z() >= loaded_n)) return std::nullopt;
+  const double ratio = foot.force.head<2>().norm() / foot.force.z();
+  return std::isfinite(ratio) ? std::min(ratio, kMaxFrictionUse) : kMaxFrictionUse;
+}
+
+double loaded_foot_force_n(const model::RobotModel& model) { return kLoadedFootShare * model.total_mass() * 9.81; }
+
 MetricsRecorder::MetricsRecorder(const Simulation& sim, double warmup_cycles)
     : MetricsRecorder(sim.model(), sim.setup(), warmup_cycles) {}
 
@@ -48,7 +54,7 @@ MetricsRecorder::MetricsRecorder(const model::RobotModel& model, const Setup& se
       warmup_s_(warmup_cycles * setup.gait.cycle_fore_s),
       cycle_s_(setup.gait.cycle_fore_s),
       steady_from_s_(setup.command.ramp_end_s(setup.gait.cycle_fore_s) + setup.gait.cycle_fore_s),
-      loaded_foot_n_(kLoadedFootShare * model.total_mass() * 9.81) {
+      loaded_foot_n_(loaded_foot_force_n(model)) {
   m_.body_height_m = {1e9, -1e9};
   m_.pitch_rad = {1e9, -1e9};
   m_.roll_rad = {1e9, -1e9};
@@ -197,12 +203,9 @@ void MetricsRecorder::record(const MetricsSample& x) {
     }
     in_contact_[leg] = c;
     if (evaluated && c) stance_s_[leg] += dt_;
-    const Eigen::Vector3d& f_foot = s.feet[leg].force;
-    if (evaluated && c && f_foot.z() >= loaded_foot_n_) {
-      // A non-finite ratio (a diverging step) counts as the most friction there is.
-      const double ratio = f_foot.head<2>().norm() / f_foot.z(), last = double(friction_histogram_.size() - 1);
-      const double bin = std::isfinite(ratio) ? std::min(ratio / kFrictionBin, last) : last;
-      ++friction_histogram_[static_cast<std::size_t>(bin)];
+    if (const auto use = evaluated && c ? friction_use(s.feet[leg], loaded_foot_n_) : std::nullopt) {
+      const double last = double(friction_histogram_.size() - 1);
+      ++friction_histogram_[static_cast<std::size_t>(std::min(*use / kFrictionBin, last))];
     }
   }
   if (evaluated && x.plan) {

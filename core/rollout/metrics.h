@@ -5,6 +5,7 @@
 // peak joint speed and power, and the integrals the optimizer's cost terms (eq. 3) use.
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,7 @@ struct RolloutMetrics {
   double cost_of_transport = 0.0;
   // The friction coefficient the gait needs (biomechanics' "required coefficient of
   // friction"): the 95th percentile of |F_t| / F_n over the evaluated samples of every
-  // loaded foot (F_n at least kLoadedFootShare of the robot's weight). Ground with less
+  // loaded foot (F_n at least loaded_foot_force_n, below). Ground with less
   // friction than this, a wet plank, makes the feet slide.
   double required_friction = 0.0;
   // How well the body holds its planned hip heights (issue 10): per pair (fore, hind) the
@@ -91,6 +92,14 @@ struct RolloutMetrics {
   double mean_stride_s = 0.0;           // measured mean LF touch-down interval
   double real_time_factor = 0.0;
 };
+
+// The friction a foot uses, |F_t| / F_n, up to 2 (no ground offers more; a non-finite
+// force counts as that), for `pronk eval`'s required friction and the GUI's plot. None
+// for a foot off the ground or carrying less than `loaded_n`: at touch-down and lift-off
+// a small tangential force gives ratios that no ground has to supply.
+std::optional<double> friction_use(const sim::FootState& foot, double loaded_n);
+// The load from which a foot counts: 10 % of the robot's weight [N].
+double loaded_foot_force_n(const model::RobotModel& model);
 
 // One physics step as the recorder sees it: what a Simulation gives at every step, or a
 // synthetic sequence in a test.

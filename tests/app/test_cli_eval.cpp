@@ -13,6 +13,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "gait/aps.h"
+#include "gait/transition.h"
 #include "run_command.h"
 
 using pronk::test::run_pronk;
@@ -260,12 +262,7 @@ std::array<double, 3> own_lags(const char* name, const char* engine) {
   EXPECT_EQ(r.status, 0) << r.err;
   const auto legs = nlohmann::json::parse(r.out)["legs"];
   const double rf = legs["RF"]["touchdown_lag"], lh = legs["LH"]["touchdown_lag"], rh = legs["RH"]["touchdown_lag"];
-  return {rf, lh, rh - lh - std::floor(rh - lh)};
-}
-
-double circular_distance(double a, double b) {
-  const double d = std::abs(a - b) - std::floor(std::abs(a - b));
-  return std::min(d, 1.0 - d);
+  return {rf, lh, pronk::gait::wrap01(rh - lh)};
 }
 
 }  // namespace
@@ -302,7 +299,7 @@ TEST(CliEvalTransitions, IntoAndOutOfTheBoundWithoutAFall) {
           if (s["worst_error"].is_null()) continue;
           bool as_on_its_own = true;
           for (int i = 0; i < 3; ++i)
-            as_on_its_own &= !s["lags"][i].is_null() && circular_distance(s["lags"][i].get<double>(), own[i]) < 0.02;
+            as_on_its_own &= !s["lags"][i].is_null() && std::abs(pronk::gait::lag_difference(s["lags"][i].get<double>(), own[i])) < 0.02;
           arrived |= s["worst_error"].get<double>() < 0.05 || as_on_its_own;
         }
         EXPECT_TRUE(arrived) << where;
