@@ -44,11 +44,13 @@ std::string inertial(const model::LinkInertia& link) {
          vec(Vec3(I(0, 0), I(1, 1), I(2, 2))) + "\"/>";
 }
 
-// Robot geoms collide with the ground and terrain only (contype 2 / conaffinity 1 against
-// the world's 1 / 2), as Bullet's robot has no self-collision. Their friction is 0 and
-// MuJoCo takes the larger of two geoms' frictions: the ground's (or plank's) is the
-// contact's, as in Bullet, where the robot's 1 multiplies it.
-std::string geom(const model::Shape& s) {
+// Robot geoms collide with the ground and terrain only, as Bullet's robot has no
+// self-collision: the model lists those pairs (contact_pairs below) and MuJoCo checks only
+// them. The contype 2 / conaffinity 1 against the world's 1 / 2 say the same for a reader
+// of the XML. A robot geom's friction is 0 and MuJoCo takes the larger of two geoms'
+// frictions: the ground's (or plank's) is the contact's, as in Bullet, where the robot's
+// 1 multiplies it.
+std::string geom(const model::Shape& s, const std::string& name) {
   std::string type, size;
   switch (s.kind) {
     case model::Shape::Kind::Box:
@@ -64,14 +66,34 @@ std::string geom(const model::Shape& s) {
       size = num(s.size.x()) + " " + num(s.size.z() / 2);
       break;
   }
-  return "<geom type=\"" + type + "\" size=\"" + size + "\" pos=\"" + vec(s.origin.translation()) + "\" quat=\"" +
+  return "<geom name=\"" + name + "\" type=\"" + type + "\" size=\"" + size + "\" pos=\"" +
+         vec(s.origin.translation()) + "\" quat=\"" +
          quat(s.origin.linear()) + "\" contype=\"2\" conaffinity=\"1\" condim=\"3\" friction=\"0 0 0\"/>";
 }
 
-std::string world_geom(const std::string& type, const std::string& size, const Vec3& pos, double yaw,
-                       double friction) {
-  return "<geom type=\"" + type + "\" size=\"" + size + "\" pos=\"" + vec(pos) + "\" euler=\"0 0 " + num(yaw) +
+std::string world_geom(const std::string& name, const std::string& type, const std::string& size, const Vec3& pos,
+                       double yaw, double friction) {
+  return "<geom name=\"" + name + "\" type=\"" + type + "\" size=\"" + size + "\" pos=\"" + vec(pos) +
+         "\" euler=\"0 0 " + num(yaw) +
          "\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\"" + num(friction) + " 0 0\"/>";
+}
+
+// Every robot geom against every world geom, with the contact parameters MuJoCo's
+// geom mixing gives the same pair (the world geom's sliding friction in both tangent
+// directions, no torsional or rolling friction, default softness). Listing the pairs
+// (collision="predefined") skips MuJoCo's broad phase, whose sweep axis (an eigen
+// decomposition of the geoms' spread) cost 7 % of a closed-loop roll-out for ten geoms.
+// On flat ground the roll-outs are the same to the last bit; with a terrain box MuJoCo
+// may order the contacts differently, which moves results in the last digits.
+std::string contact_pairs(int robot_geoms, const std::vector<double>& world_friction) {
+  std::string out = "<contact>\n";
+  for (int r = 0; r < robot_geoms; ++r)
+    for (std::size_t w = 0; w < world_friction.size(); ++w) {
+      const std::string f = num(world_friction[w]);
+      out += "<pair geom1=\"r" + std::to_string(r) + "\" geom2=\"w" + std::to_string(w) + "\" condim=\"3\" friction=\"" +
+             f + " " + f + " 0 0 0\"/>\n";
+    }
+  return out + "</contact>\n";
 }
 
 std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::vector<TerrainBox>& terrain) {
@@ -82,17 +104,25 @@ std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::
     // loaded foot creep at the default (impratio 1), where Bullet's (and the ground's)
     // static friction holds it; MuJoCo Menagerie's legged robots use the same.
     << "<option timestep=\"" << num(s.time_step_s) << "\" gravity=\"" << vec(s.gravity)
-    << "\" cone=\"elliptic\" impratio=\"100\"/>\n"
+    << "\" cone=\"elliptic\" impratio=\"100\" collision=\"predefined\"/>\n"
     << "<size njmax=\"500\" nconmax=\"200\"/>\n"
     << "<worldbody>\n"
-    << world_geom("plane", "0 0 1", Vec3(0, 0, s.ground_height_m), 0.0, s.ground_friction) << "\n";
-  for (const auto& b : terrain) x << world_geom("box", vec(b.half_extents), b.center, b.yaw_rad, b.friction) << "\n";
+    << world_geom("w0", "plane", "0 0 1", Vec3(0, 0, s.ground_height_m), 0.0, s.ground_friction) << "\n";
+  std::vector<double> world_friction{s.ground_friction};
+  for (const auto& b : terrain) {
+    x << world_geom("w" + std::to_string(world_friction.size()), "box", vec(b.half_extents), b.center, b.yaw_rad,
+                    b.friction)
+      << "\n";
+    world_friction.push_back(b.friction);
+  }
+
+  int robot_geoms = 0;
 
   auto collisions = [&](int leg, int segment) {
     std::string out;
     for (const auto& g : m.geometry())
       if (g.leg == leg && g.segment == segment)
-        for (const auto& c : g.collisions) out += geom(c) + "\n";
+        for (const auto& c : g.collisions) out += geom(c, "r" + std::to_string(robot_geoms++)) + "\n";
     return out;
   };
   x << "<body name=\"base\">\n<freejoint name=\"root\"/>\n" << inertial(m.base()) << "\n" << collisions(-1, -1);
@@ -111,7 +141,7 @@ std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::
     }
     x << "</body>\n</body>\n</body>\n";
   }
-  x << "</body>\n</worldbody>\n</mujoco>\n";
+  x << "</body>\n</worldbody>\n" << contact_pairs(robot_geoms, world_friction) << "</mujoco>\n";
   return x.str();
 }
 

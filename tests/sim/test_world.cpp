@@ -154,6 +154,47 @@ TEST_P(WorldInEachEngine, TerrainBoxCarriesAFoot) {
   EXPECT_GT(s.feet[0].force.z(), 20.0);
 }
 
+// The trunk and the knees collide with the ground too, not only the feet (MuJoCo checks
+// only the robot-world pairs its model lists): a robot dropped on its back lands on its
+// trunk, and one dropped on its knees on a box rests on the box.
+TEST_P(WorldInEachEngine, TrunkAndKneesCollideWithGroundAndTerrain) {
+  const JointVector q = ts::standing_pose(starleth(), 0.44);
+  {
+    World world(starleth(), settings());
+    Eigen::Isometry3d upside_down = Eigen::Isometry3d::Identity();
+    upside_down.linear() = Eigen::AngleAxisd(M_PI, Vec3::UnitX()).toRotationMatrix();
+    upside_down.translation() = Vec3(0, 0, 0.4);
+    world.reset(upside_down, q);
+    for (int i = 0; i < 2000; ++i) {
+      world.set_joint_torques(ts::joint_pd(world.state(), q));
+      world.step();
+    }
+    EXPECT_TRUE(world.state().base_contact);
+    EXPECT_GT(world.state().base_pose.translation().z(), 0.02);
+    EXPECT_LT(world.state().base_pose.translation().z(), 0.2);
+  }
+  {
+    // Knees folded so far that they, not the feet, are the lowest points; over a 10 cm box.
+    World world(starleth(), settings());
+    world.add_terrain_box({Vec3(0, 0, 0.05), Vec3(1.0, 1.0, 0.05), 0.0, 0.8, false});
+    JointVector kneel = q;
+    for (int leg = 0; leg < kNumLegs; ++leg) kneel[3 * leg + 2] = q[3 * leg + 2] > 0 ? 2.4 : -2.4;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Vec3(0, 0, 0.45);
+    world.reset(pose, kneel);
+    double lowest_link = 1.0;
+    for (int i = 0; i < 2000; ++i) {
+      world.set_joint_torques(ts::joint_pd(world.state(), kneel));
+      world.step();
+    }
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      lowest_link = std::min(lowest_link, world.link_frame(leg, 2).translation().z());
+    // The shank's origin (the knee) rests on the box's top at 0.1 m, give or take its radius.
+    EXPECT_GT(lowest_link, 0.1 - 0.01);
+    EXPECT_GT(world.state().base_pose.translation().z(), 0.1);
+  }
+}
+
 TEST_P(WorldInEachEngine, PushMovesTheBase) {
   World world(starleth(), settings());
   const JointVector q = ts::standing_pose(starleth(), 0.44);
