@@ -11,19 +11,20 @@
 #include <vector>
 
 #include "parallel/channel.h"
+#include "parallel/protocol.h"
 
 namespace pronk::test {
 
 class MemoryNetwork {
  public:
-  explicit MemoryNetwork(int ranks) : inbox_(ranks), cut_(ranks, false), sent_(ranks, 0), cut_after_(ranks, 0) {}
+  explicit MemoryNetwork(int ranks) : inbox_(ranks), cut_(ranks, false), sent_(ranks, 0), cut_after_(ranks) {}
   int size() const { return static_cast<int>(inbox_.size()); }
 
   void send(int from, int to, std::string bytes) {
     std::lock_guard lock(mutex_);
     if (cut_[from] || cut_[to]) return;
     ++sent_[from];
-    if (cut_after_[from] > 0 && sent_[from] >= cut_after_[from]) cut_[from] = true;
+    if (cut_after_[from] && kind_of(bytes) == *cut_after_[from]) cut_[from] = true;
     inbox_[to].push_back({from, std::move(bytes)});
   }
   std::optional<parallel::Message> poll(int rank) {
@@ -41,18 +42,24 @@ class MemoryNetwork {
     std::lock_guard lock(mutex_);
     cut_[rank] = true;
   }
-  // The rank vanishes once it has sent `messages` messages in all.
-  void cut_after(int rank, int messages) {
+  // The rank vanishes right after its first message of this kind: a count of messages
+  // would depend on how many heartbeats the rank's timing happened to send.
+  void cut_after_first(int rank, parallel::protocol::Kind kind) {
     std::lock_guard lock(mutex_);
-    cut_after_[rank] = messages;
+    cut_after_[rank] = kind;
   }
 
  private:
+  static parallel::protocol::Kind kind_of(const std::string& bytes) {
+    parallel::WireReader r(bytes);
+    return parallel::protocol::kind_of(r);
+  }
+
   std::mutex mutex_;
   std::vector<std::deque<parallel::Message>> inbox_;
   std::vector<bool> cut_;
   std::vector<int> sent_;
-  std::vector<int> cut_after_;
+  std::vector<std::optional<parallel::protocol::Kind>> cut_after_;
 };
 
 class MemoryChannel final : public parallel::Channel {

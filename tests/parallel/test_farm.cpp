@@ -185,8 +185,11 @@ TEST(RolloutFarm, AVanishedWorkerStopsTheRunWithItsName) {
   fast.timeout_s = 1.0;
   test::MemoryNetwork net(3);
   test::MemoryChannel zero(net, 0);
-  // Rank 2 vanishes after its hello, its request and its first result.
-  net.cut_after(2, 3);
+  // Rank 2 vanishes right after asking for work: rank 0 hands it a roll-out that never
+  // comes back, so the batch cannot end without noticing (by a count of messages it
+  // could return its first roll-out and vanish holding none, and the others finished
+  // the batch before the timeout: a test that failed one run in ten).
+  net.cut_after_first(2, parallel::protocol::Kind::request);
   Workers workers(net, {fingerprint(), fingerprint()}, 1, fast);
   {
     parallel::Coordinator farm(zero, fingerprint(), 1, fast);
