@@ -3,7 +3,8 @@
 // starleth.md): the swing foot's target is below the hip, moved by a default offset, a
 // feed-forward step v_des T_stance / 2 (the neutral point: the hip passes over the foot at
 // mid stance) and a feedback step k_fb (v_ref - v_des) sqrt(h / g) that steps further the
-// faster the robot is than commanded, which brakes it. The steps are clamped fore-aft and
+// faster the robot is than commanded, which brakes it, with an optional integral part
+// k_i sqrt(h / g) * integral (v - v_des) dt for a steady offset. The steps are clamped fore-aft and
 // laterally, and the target is kept inside the leg's reach.
 #include <Eigen/Core>
 
@@ -12,6 +13,8 @@
 namespace pronk::motion {
 
 inline constexpr double kGravity = 9.81;
+// The largest speed bias the integral feedback can learn, k_i * integral [m/s].
+inline constexpr double kPlacementIntegralLimit = 0.5;
 
 struct PlacementInput {
   Eigen::Vector3d hip;             // HAA joint, world [m]
@@ -20,6 +23,7 @@ struct PlacementInput {
   Eigen::Vector2d velocity;        // measured v_ref = (v_hip + v_base) / 2, world xy [m/s]
   Eigen::Vector2d desired_velocity;      // v_des at the same point, world xy [m/s]
   Eigen::Vector2d desired_hip_velocity;  // v_des of the hip, world xy, for the feed-forward
+  Eigen::Vector2d speed_error_integral = Eigen::Vector2d::Zero();  // of (v - v_des) dt, heading frame [m]
   double heading_rad = 0.0;        // yaw of the frame the offsets and limits are in
   double ground_z = 0.0;           // foot centre height when the foot is on the ground
   double stance_duration_s = 0.0;  // of the coming stance, DF D

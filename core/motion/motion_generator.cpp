@@ -89,6 +89,7 @@ void MotionGenerator::start(const MeasuredState& s) {
   clock_.reset();   // ends a transition at its target
   follow_transition();
   heading_ = heading_of(s.base_orientation);
+  speed_error_integral_.setZero();
   const gait::GaitState g = clock_.state();
   for (int leg = 0; leg < gait::kNumLegs; ++leg) {
     LegMemory& m = legs_[leg];
@@ -140,6 +141,7 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
   }
 
   const double measured_heading = heading_of(s.base_orientation);
+  integrate_speed_error(dt, s, c, measured_heading);
   for (int leg = 0; leg < gait::kNumLegs; ++leg) plan_leg(leg, s, c, measured_heading);
 
   // The ground under the robot: the feet's last footholds (a swing leg's is where it lifted
@@ -177,6 +179,21 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
   return plan_;
 }
 
+void MotionGenerator::integrate_speed_error(double dt, const MeasuredState& s, const Command& c, double measured_heading) {
+  const double k = params_.placement_integral_gain;
+  if (!(k > 0.0)) {
+    speed_error_integral_.setZero();
+    return;
+  }
+  // Not on the first tick after a start: dt is not a tick's length then.
+  if (plan_.time_s > 0.0) {
+    const Vec3 v = yaw_matrix(measured_heading).transpose() * s.base_linear_velocity;
+    speed_error_integral_ += dt * Eigen::Vector2d(v.x() - c.forward_mps, v.y() - c.lateral_mps);
+  }
+  const double limit = kPlacementIntegralLimit / k;
+  speed_error_integral_ = speed_error_integral_.cwiseMax(-limit).cwiseMin(limit);
+}
+
 void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c, double measured_heading) {
   const gait::LegSchedule& ls = plan_.gait.legs[leg];
   const LegMemory& m = legs_[leg];
@@ -208,6 +225,7 @@ void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c
   in.velocity = 0.5 * (v_hip + s.base_linear_velocity).head<2>();
   in.desired_velocity = 0.5 * (v_des_hip + v_des).head<2>();
   in.desired_hip_velocity = v_des_hip.head<2>();
+  in.speed_error_integral = speed_error_integral_;
   in.heading_rad = measured_heading;
   in.ground_z = m.liftoff.z();   // the terrain is not perceived: assume it continues level
   in.stance_duration_s = ls.stance_duration_s;

@@ -70,6 +70,8 @@ class MotionGenerator {
 
   void start(const MeasuredState& state);
   void plan_leg(int leg, const MeasuredState& state, const Command& command, double measured_heading);
+  // Adds this tick's (v - v_des) dt to the placement's integral feedback, held in its limit.
+  void integrate_speed_error(double dt, const MeasuredState& state, const Command& command, double measured_heading);
 
   // The motion parameters at the clock's transition progress; the target once it ends.
   void follow_transition();
@@ -84,6 +86,7 @@ class MotionGenerator {
   SwingHeightCurve swing_height_;
   std::array<LegMemory, gait::kNumLegs> legs_{};
   double heading_ = 0.0;
+  Eigen::Vector2d speed_error_integral_ = Eigen::Vector2d::Zero();   // placement_integral_gain's state
   bool started_ = false;
   MotionPlan plan_;
 };

@@ -43,6 +43,12 @@ struct MotionParams : param::Visitable<MotionParams> {
   // lateral; plus each leg's default offset from its hip (heading frame, order LF RF LH
   // RH). The target is kept reach_margin inside the leg's reach from its HFE joint.
   double placement_feedback_gain = 1.1;
+  // Integral feedback k_i sqrt(h / g) * integral of (v - v_des) dt (heading frame, the
+  // base's velocity): a gait whose pitching or asymmetry leaves it a steady speed offset
+  // that the proportional step does not remove (the bound ran 0.12 m/s backwards at a
+  // standstill command) steps it out. 0 (the default) turns it off. The integral is held
+  // within +-kPlacementIntegralLimit / k_i, a bias of at most 0.5 m/s.
+  double placement_integral_gain = 0.0;
   double placement_feedforward_gain = 1.0;
   double placement_step_limit_m = 0.25;
   double placement_reach_margin_m = 0.02;
@@ -83,6 +89,7 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("stumble_lift_m"), s.stumble_lift_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.1));
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
+    f(std::string_view("placement_integral_gain"), s.placement_integral_gain, param::with_typical(param::closed(0.0, 10.0), 0.0, 3.0));
     f(std::string_view("placement_feedforward_gain"), s.placement_feedforward_gain, param::with_typical(param::closed(0.0, 3.0), 0.0, 2.0));
     f(std::string_view("placement_step_limit_m"), s.placement_step_limit_m, param::with_typical(param::open_closed(0.0, 0.5), 0.1, 0.3));
     f(std::string_view("placement_reach_margin_m"), s.placement_reach_margin_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.05));

@@ -55,6 +55,19 @@ TEST(FootPlacement, FeedbackIsTheInvertedPendulumStep) {
   EXPECT_NEAR(out.feedback_step.y(), -k * 0.1, 1e-12);
 }
 
+TEST(FootPlacement, IntegralFeedbackStepsOutASteadyOffset) {
+  MotionParams p;
+  PlacementInput in = standing_input();
+  in.speed_error_integral = {0.2, -0.1};
+  // Off by default: the integral is ignored.
+  EXPECT_EQ(place_foot(in, p).feedback_step, Vector2d::Zero());
+  p.placement_integral_gain = 0.5;
+  const Placement out = place_foot(in, p);
+  const double k = 0.5 * std::sqrt((0.42 - 0.025) / kGravity);
+  EXPECT_NEAR(out.feedback_step.x(), k * 0.2, 1e-12);
+  EXPECT_NEAR(out.feedback_step.y(), -k * 0.1, 1e-12);
+}
+
 TEST(FootPlacement, LargerSpeedErrorStepsFurther) {
   const MotionParams p;
   double last_x = -1e9, last_y = 1e9;

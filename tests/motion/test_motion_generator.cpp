@@ -8,6 +8,7 @@
 
 #include "gait/patterns.h"
 #include "model/robot_model.h"
+#include "motion/foot_placement.h"
 #include "motion/motion_generator.h"
 
 using namespace pronk;
@@ -245,6 +246,37 @@ TEST(MotionGenerator, LateTouchdownTakesTheMeasuredFoothold) {
   s.foot_contact[gait::RF] = true;
   plan = mg.update(dt, s, {});
   EXPECT_NEAR(plan.legs[gait::RF].foot_position.z(), planned.z() - 0.03, 1e-12);
+}
+
+// A robot held still while commanded 0.2 m/s forward: the integral of its speed error
+// grows by -0.2 m per second and moves the swing targets back by k_i sqrt(h / g) times
+// it, until k_i times it reaches the 0.5 m/s limit; reset() forgets it.
+TEST(MotionGenerator, IntegralFeedbackAccumulatesTheSpeedErrorWithinItsLimit) {
+  const double dt = 0.0025;
+  MotionParams with;
+  with.placement_integral_gain = 2.0;
+  MotionGenerator plain(pattern("trot"), MotionParams{}, geometry()), integral(pattern("trot"), with, geometry());
+  const MeasuredState s = standing();
+  const Command c{0.2, 0.0, 0.0};
+  plain.update(0.0, s, c);
+  integral.update(0.0, s, c);
+  const double h = 0.42 - geometry().foot_radius_m, k = 2.0 * std::sqrt(h / kGravity);
+  auto back_step = [&](int ticks) {
+    MotionPlan a, b;
+    for (int i = 0; i < ticks; ++i) {
+      a = plain.update(dt, s, c);
+      b = integral.update(dt, s, c);
+    }
+    const int leg = a.legs[gait::LF].state == LegState::Swing ? gait::LF : gait::RF;
+    return (a.legs[leg].touchdown_target - b.legs[leg].touchdown_target).x();
+  };
+  EXPECT_NEAR(back_step(40), k * 0.2 * 40 * dt, 1e-9);      // 0.1 s: integral -0.02 m
+  EXPECT_NEAR(back_step(4000), k * 0.5 / 2.0, 1e-9);        // 10 s: held at 0.5 / k_i
+  integral.reset();
+  plain.reset();
+  integral.update(0.0, s, c);
+  plain.update(0.0, s, c);
+  EXPECT_NEAR(back_step(1), k * 0.2 * dt, 1e-9);
 }
 
 TEST(MotionGenerator, YawRateTurnsTheHeading) {
