@@ -82,7 +82,8 @@ std::string world_geom(const std::string& name, const std::string& type, const s
 // geom mixing gives the same pair (the world geom's sliding friction in both tangent
 // directions, no torsional or rolling friction, default softness). Listing the pairs
 // (collision="predefined") skips MuJoCo's broad phase, whose sweep axis (an eigen
-// decomposition of the geoms' spread) cost 7 % of a closed-loop roll-out for ten geoms.
+// decomposition of the geoms' spread, every step) took a tenth of a closed-loop roll-out
+// for ten geoms (the walking trot ran 76x real time with it, 86x without).
 // On flat ground the roll-outs are the same to the last bit; with a terrain box MuJoCo
 // may order the contacts differently, which moves results in the last digits.
 std::string contact_pairs(int robot_geoms, const std::vector<double>& world_friction) {
