@@ -16,8 +16,10 @@ Placement place_foot(const PlacementInput& in, const MotionParams& p) {
   // Pendulum length: hip over the plane of the foot centres, kept positive for a robot
   // that has fallen or not yet risen.
   const double h = std::max(0.05, in.hip.z() - in.ground_z);
-  out.feedback_step = std::sqrt(h / kGravity) * (p.placement_feedback_gain * (r.transpose() * (in.velocity - in.desired_velocity)) +
-                                                 p.placement_integral_gain * in.speed_error_integral);
+  out.feedback_step = p.placement_feedback_gain * std::sqrt(h / kGravity) * (r.transpose() * (in.velocity - in.desired_velocity));
+  // Only when on: adding even a zero term would move every gait in the last bits.
+  if (p.placement_integral_gain > 0.0)
+    out.feedback_step += p.placement_integral_gain * std::sqrt(h / kGravity) * in.speed_error_integral;
   out.feedforward_step = p.placement_feedforward_gain * 0.5 * in.stance_duration_s * (r.transpose() * in.desired_hip_velocity);
   Eigen::Vector2d step = out.feedback_step + out.feedforward_step;
   for (int k = 0; k < 2; ++k) {
