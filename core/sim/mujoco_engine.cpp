@@ -46,10 +46,7 @@ std::string inertial(const model::LinkInertia& link) {
 
 // Robot geoms collide with the ground and terrain only, as Bullet's robot has no
 // self-collision: the model lists those pairs (contact_pairs below) and MuJoCo checks only
-// them. The contype 2 / conaffinity 1 against the world's 1 / 2 say the same for a reader
-// of the XML. A robot geom's friction is 0 and MuJoCo takes the larger of two geoms'
-// frictions: the ground's (or plank's) is the contact's, as in Bullet, where the robot's
-// 1 multiplies it.
+// them, with the contact parameters the pairs give; the geoms carry only their shape.
 std::string geom(const model::Shape& s, const std::string& name) {
   std::string type, size;
   switch (s.kind) {
@@ -67,20 +64,19 @@ std::string geom(const model::Shape& s, const std::string& name) {
       break;
   }
   return "<geom name=\"" + name + "\" type=\"" + type + "\" size=\"" + size + "\" pos=\"" +
-         vec(s.origin.translation()) + "\" quat=\"" +
-         quat(s.origin.linear()) + "\" contype=\"2\" conaffinity=\"1\" condim=\"3\" friction=\"0 0 0\"/>";
+         vec(s.origin.translation()) + "\" quat=\"" + quat(s.origin.linear()) + "\"/>";
 }
 
 std::string world_geom(const std::string& name, const std::string& type, const std::string& size, const Vec3& pos,
-                       double yaw, double friction) {
+                       double yaw) {
   return "<geom name=\"" + name + "\" type=\"" + type + "\" size=\"" + size + "\" pos=\"" + vec(pos) +
-         "\" euler=\"0 0 " + num(yaw) +
-         "\" contype=\"1\" conaffinity=\"2\" condim=\"3\" friction=\"" + num(friction) + " 0 0\"/>";
+         "\" euler=\"0 0 " + num(yaw) + "\"/>";
 }
 
-// Every robot geom against every world geom, with the contact parameters MuJoCo's
-// geom mixing gives the same pair (the world geom's sliding friction in both tangent
-// directions, no torsional or rolling friction, default softness). Listing the pairs
+// Every robot geom against every world geom. A contact's friction is the world geom's
+// (the ground's or the plank's), as in Bullet, where the robot's 1 multiplies it: the
+// sliding friction in both tangent directions, no torsional or rolling friction, default
+// softness (what MuJoCo's geom mixing gave when the geoms carried them). Listing the pairs
 // (collision="predefined") skips MuJoCo's broad phase, whose sweep axis (an eigen
 // decomposition of the geoms' spread, every step) took a tenth of a closed-loop roll-out
 // for ten geoms (the walking trot ran 76x real time with it, 86x without).
@@ -108,12 +104,10 @@ std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::
     << "\" cone=\"elliptic\" impratio=\"100\" collision=\"predefined\"/>\n"
     << "<size njmax=\"500\" nconmax=\"200\"/>\n"
     << "<worldbody>\n"
-    << world_geom("w0", "plane", "0 0 1", Vec3(0, 0, s.ground_height_m), 0.0, s.ground_friction) << "\n";
+    << world_geom("w0", "plane", "0 0 1", Vec3(0, 0, s.ground_height_m), 0.0) << "\n";
   std::vector<double> world_friction{s.ground_friction};
   for (const auto& b : terrain) {
-    x << world_geom("w" + std::to_string(world_friction.size()), "box", vec(b.half_extents), b.center, b.yaw_rad,
-                    b.friction)
-      << "\n";
+    x << world_geom("w" + std::to_string(world_friction.size()), "box", vec(b.half_extents), b.center, b.yaw_rad) << "\n";
     world_friction.push_back(b.friction);
   }
 
