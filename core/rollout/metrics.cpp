@@ -212,7 +212,7 @@ void MetricsRecorder::record(const MetricsSample& x) {
     for (int leg = 0; leg < 4; ++leg) {
       if (x.plan->legs[leg].state != gait::LegState::Stance) continue;
       const int pair = gait::is_fore(leg) ? 0 : 1;
-      const double hip_z = (s.base_pose * model.leg(leg).joints[0].origin).z();
+      const double hip_z = (s.base_pose * model.leg(leg).hip).z();
       const double measured = hip_z - (s.feet[leg].position.z() - model.leg(leg).foot_radius_m);
       const double planned = pair == 0 ? x.plan->body.hip_height_fore_m : x.plan->body.hip_height_hind_m;
       hip_error_sum_[pair] += measured - planned;
