@@ -21,6 +21,10 @@ constexpr double kStumblePhaseMin = 0.25;   // before: the foot is still leaving
 constexpr double kStumblePhaseMax = 0.6;   // contact's early_touchdown_phase
 constexpr double kStumbleRise = 0.2;
 constexpr double kStumbleRetractM = 0.03;
+// stumble_lag_m's trigger wants the lag on this many ticks in a row: a foot against a
+// riser falls further behind on every tick, while the estimate's noise (1 cm white on the
+// base position in the stress suite) puts a tracking foot 2-4 cm behind on single ticks.
+constexpr int kStumbleHeldBackTicks = 3;
 
 void throw_if_invalid(const MotionParams& p) {
   const auto errors = p.validate();
@@ -101,6 +105,12 @@ void MotionGenerator::start(const MeasuredState& s) {
   started_ = true;
 }
 
+bool MotionGenerator::held_back(int leg, const MeasuredState& s) const {
+  if (!(params_.stumble_lag_m > 0.0)) return false;
+  const Vec3 forward = yaw_matrix(heading_of(s.base_orientation)) * Vec3::UnitX();
+  return (plan_.legs[leg].foot_position - s.foot_position[leg]).dot(forward) > params_.stumble_lag_m;
+}
+
 const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, const Command& c) {
   if (!started_) {
     start(s);
@@ -118,15 +128,18 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
   for (int leg = 0; leg < gait::kNumLegs; ++leg) {
     const gait::LegSchedule& ls = g.legs[leg];
     LegMemory& m = legs_[leg];
+    const bool lagging = ls.state == gait::LegState::Swing && m.state == gait::LegState::Swing && held_back(leg, s);
+    m.held_back_ticks = lagging ? m.held_back_ticks + 1 : 0;
     if (ls.state == gait::LegState::Swing && m.state == gait::LegState::Stance) {
       m.liftoff = s.foot_position[leg];
       m.swing_start_phase = ls.phase;
       m.stumble_phase = -1.0;
       m.planned_clearance_m = 0.0;
-    } else if (ls.state == gait::LegState::Swing && s.foot_contact[leg] && m.stumble_phase < 0.0 &&
+    } else if (ls.state == gait::LegState::Swing && (s.foot_contact[leg] || m.held_back_ticks >= kStumbleHeldBackTicks) && m.stumble_phase < 0.0 &&
                m.planned_clearance_m > kStumbleClearanceM && ls.phase > kStumblePhaseMin && ls.phase < kStumblePhaseMax &&
                params_.stumble_lift_m > 0.0) {
-      // A contact where the plan had the foot in the air: the foot ran into something.
+      // A contact where the plan had the foot in the air, or a foot that cannot follow its
+      // plan: the foot ran into something.
       m.stumble_phase = ls.phase;
       m.stumble_foot = s.foot_position[leg];
     } else if (ls.state == gait::LegState::Stance && m.state == gait::LegState::Swing) {

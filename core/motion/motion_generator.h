@@ -66,9 +66,13 @@ class MotionGenerator {
     double stumble_phase = -1.0;      // swing phase of this swing's stumble; < 0: none
     double planned_clearance_m = 0.0; // the last plan's foot height above its lift-off
     Vec3 stumble_foot = Vec3::Zero(); // where the foot met the obstacle
+    int held_back_ticks = 0;          // ticks in a row this swing foot lagged past stumble_lag_m
   };
 
   void start(const MeasuredState& state);
+  // stumble_lag_m's trigger: the swing foot more than that behind the last tick's plan,
+  // along the heading.
+  bool held_back(int leg, const MeasuredState& state) const;
   void plan_leg(int leg, const MeasuredState& state, const Command& command, double measured_heading);
   // Adds this tick's (v - v_des) dt to the placement's integral feedback, held in its limit.
   void integrate_speed_error(double dt, const MeasuredState& state, const Command& command, double measured_heading);

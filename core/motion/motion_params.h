@@ -37,6 +37,13 @@ struct MotionParams : param::Visitable<MotionParams> {
   // pace and the gallop, whose 4 cm swings stub a 5 cm step, climb it, but it takes a
   // foot that scuffs the ground mid-swing for a stumble, and the running trot's do.
   double stumble_lift_m = 0.0;
+  // The reflex also starts on a swing foot held back: behind its planned position, along
+  // the heading, by more than this [m]. A foot pressed against a riser meets it with a
+  // horizontal force that the feet's contact sensing (a vertical load over its threshold)
+  // does not feel; the lag in its tracking shows it, as a legged robot's drives see a
+  // foot stuck. Needs stumble_lift_m > 0; 0 (the default) turns this trigger off. Swing
+  // feet track their plan within about 1.2 cm at 1 m/s, plus the estimate's noise.
+  double stumble_lag_m = 0.0;
 
   // Inverted-pendulum foot placement: feedback k_fb (v_ref - v_des) sqrt(h / g),
   // feed-forward gain * v_des T_stance / 2, both clamped to +-step_limit fore-aft and
@@ -87,6 +94,7 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("swing_fore_aft_end"), s.swing_fore_aft_end, param::with_typical(param::open_closed(0.0, 1.0), 0.3, 1.0));
     f(std::string_view("swing_lateral_start"), s.swing_lateral_start, param::with_typical(param::closed_open(0.0, 1.0), 0.0, 0.6));
     f(std::string_view("stumble_lift_m"), s.stumble_lift_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.1));
+    f(std::string_view("stumble_lag_m"), s.stumble_lag_m, param::with_typical(param::closed(0.0, 0.3), 0.0, 0.1));
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
     f(std::string_view("placement_integral_gain"), s.placement_integral_gain, param::with_typical(param::closed(0.0, 10.0), 0.0, 3.0));

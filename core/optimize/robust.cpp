@@ -27,12 +27,12 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
       const double lo = std::min(s.obstacle_share_min, s.obstacle_share_max);
       sc.place.path_share = lo + rng.uniform() * (s.obstacle_share_max - lo);
     }
-    if (noise_scale > 0) {
+    const bool nominal = k == 0 && s.include_nominal >= 0.5;
+    if (noise_scale > 0 && !(nominal && s.nominal_noise_free >= 0.5)) {
       sc.sensor_noise = true;
       sc.noise_scale = noise_scale;
       sc.noise_seed = noise_seed;
     }
-    const bool nominal = k == 0 && s.include_nominal >= 0.5;
     if (!nominal && disturbance_scale > 0) {
       // One kind of disturbance per roll-out, as in the stress suite: all of them at once
       // (a push on ice with a payload over a step) is a harder robot than the real one,
@@ -107,6 +107,9 @@ double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetr
     shortfall += std::max(0.0, s.nominal_apex_min_m - mean);
   }
   if (s.nominal_flight_min > 0) shortfall += std::max(0.0, s.nominal_flight_min - first.flight_fraction);
+  if (s.nominal_joint_speed_max_radps > 0)
+    shortfall += 0.1 * std::max(0.0, first.peak_joint_speed_radps - s.nominal_joint_speed_max_radps);
+  if (s.nominal_power_max_w > 0) shortfall += 0.01 * std::max(0.0, first.peak_power_w - s.nominal_power_max_w);
   return s.feasibility_weight * shortfall;
 }
 

@@ -28,6 +28,10 @@ namespace pronk::optimize {
 struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   double rollouts = 0;              // per candidate (a whole number); 0: one nominal roll-out
   double include_nominal = 1;       // 1: the first roll-out is undisturbed (with the stage's noise)
+  // 1: and noise-free too, as `pronk eval` runs it. The robot's limits are checked there
+  // (below): the stress model's 1 cm white noise on the base position alone puts every
+  // gait's swing joints at 13-15 rad/s, so a limit checked under noise no gait can meet.
+  double nominal_noise_free = 0;
   // Each randomized roll-out draws one kind of disturbance (push, step, plank, friction,
   // payload) with equal chances; the probabilities below then say how often that kind
   // really happens (else the roll-out is noise only).
@@ -46,6 +50,11 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   // Share of time in flight (no foot over the 10 N contact threshold) it must keep, so that
   // a flying trot stays one instead of buying robustness by walking (0: no check).
   double nominal_flight_min = 0;
+  // The robot's limits on that roll-out: its peak joint speed [rad/s] and peak joint power
+  // [W] must stay within these (0: no check). An excess counts a tenth of a unit per rad/s
+  // and a hundredth per W, so 1 rad/s over weighs as 10 W over, or 0.1 m/s short.
+  double nominal_joint_speed_max_radps = 0;
+  double nominal_power_max_w = 0;
   double feasibility_weight = 1000;   // cost per m/s, per m and per unit of flight share short of those
   // 1: every second roll-out (k odd) runs in the other engine (Bullet <-> MuJoCo), so that a
   // gait cannot lean on one engine's contact model (issue 11); 0: all in the setup's.
@@ -63,6 +72,7 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     using param::closed;
     f(std::string_view("rollouts"), s.rollouts, param::with_typical(closed(0.0, 64.0), 0.0, 8.0));
     f(std::string_view("include_nominal"), s.include_nominal, closed(0.0, 1.0));
+    f(std::string_view("nominal_noise_free"), s.nominal_noise_free, closed(0.0, 1.0));
     f(std::string_view("push_probability"), s.push_probability, closed(0.0, 1.0));
     f(std::string_view("push_force_n"), s.push_force_n, param::with_typical(closed(0.0, 1000.0), 0.0, 150.0));
     f(std::string_view("push_duration_s"), s.push_duration_s, param::with_typical(closed(0.0, 5.0), 0.05, 0.5));
@@ -76,6 +86,9 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     f(std::string_view("nominal_speed_fraction"), s.nominal_speed_fraction, closed(0.0, 1.0));
     f(std::string_view("nominal_apex_min_m"), s.nominal_apex_min_m, param::with_typical(closed(0.0, 2.0), 0.0, 0.5));
     f(std::string_view("nominal_flight_min"), s.nominal_flight_min, param::with_typical(closed(0.0, 1.0), 0.0, 0.3));
+    f(std::string_view("nominal_joint_speed_max_radps"), s.nominal_joint_speed_max_radps,
+      param::with_typical(closed(0.0, 100.0), 0.0, 12.0));
+    f(std::string_view("nominal_power_max_w"), s.nominal_power_max_w, param::with_typical(closed(0.0, 5000.0), 0.0, 300.0));
     f(std::string_view("feasibility_weight"), s.feasibility_weight, param::with_typical(closed(0.0, 1e6), 0.0, 2000.0));
     f(std::string_view("cross_engine"), s.cross_engine, closed(0.0, 1.0));
     f(std::string_view("obstacle_share_min"), s.obstacle_share_min, closed(0.0, 1.0));
@@ -93,8 +106,8 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
 // mean + worst_weight * (max - mean).
 double robust_cost(const std::vector<double>& costs, double worst_weight);
 
-// feasibility_weight * (speed shortfall [m/s] + apex shortfall [m]) of the first
-// roll-out; 0 when both checks are off or met. A command below 0.05 m/s (turning or
+// feasibility_weight * (speed shortfall [m/s] + apex shortfall [m] + flight shortfall +
+// the limits' excess, scaled as above) of the first roll-out; 0 when the checks are off or met. A command below 0.05 m/s (turning or
 // trotting in place) has no speed check.
 double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics& first);
 

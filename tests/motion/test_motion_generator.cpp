@@ -318,9 +318,14 @@ struct SwingSample {
   double phase;
   Eigen::Vector3d foot;
 };
-std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase, Eigen::Vector3d* met = nullptr) {
+// With held_back_m > 0 RF meets no sensed contact but lags its plan by that much along x
+// (the trot runs along x) on `held_ticks` ticks in a row, as a foot pressed against a
+// riser does.
+std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase, Eigen::Vector3d* met = nullptr,
+                                             double lag_m = 0.0, double held_back_m = 0.0, int held_ticks = 3) {
   MotionParams p;
   p.stumble_lift_m = lift_m;
+  p.stumble_lag_m = lag_m;
   MotionGenerator mg(pattern("trot"), p, geometry());
   const double dt = 0.0025;
   MeasuredState s = standing();
@@ -335,7 +340,16 @@ std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase
     if (was_stance && rf.state == LegState::Swing && rf.phase >= contact_phase) break;
   }
   s = follow(*plan, s, dt);
-  s.foot_contact[gait::RF] = true;
+  if (held_back_m > 0.0) {
+    for (int k = 1; k < held_ticks; ++k) {
+      s.foot_position[gait::RF].x() -= held_back_m;
+      plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+      s = follow(*plan, s, dt);
+    }
+    s.foot_position[gait::RF].x() -= held_back_m;
+  } else {
+    s.foot_contact[gait::RF] = true;
+  }
   if (met) *met = s.foot_position[gait::RF];
   plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
   std::vector<SwingSample> out;
@@ -372,6 +386,34 @@ TEST(StumbleReflex, AContactMidSwingLiftsTheFootAndSetsItDownAsPlanned) {
   // ... and back on the planned path for the touch-down.
   EXPECT_NEAR(reflex.back().foot.z(), plain.back().foot.z(), 0.005);
   EXPECT_NEAR(reflex.back().foot.x(), plain.back().foot.x(), 0.005);
+}
+
+// A foot held back against a riser senses no vertical load; its lag behind the plan
+// starts the same reflex, when the lag trigger is on and the lag exceeds it.
+TEST(StumbleReflex, AFootHeldBackBehindItsPlanStumblesWithoutASensedContact) {
+  // The same playback with the reflex off: RF held back 6 cm on three ticks, then free.
+  const auto plain = swing_after_contact(0.0, 0.4, nullptr, 0.0, 0.06);
+  Eigen::Vector3d met;
+  const auto reflex = swing_after_contact(0.06, 0.4, &met, 0.04, 0.06);
+  ASSERT_EQ(plain.size(), reflex.size());
+  ASSERT_GT(plain.size(), 20u);
+  double most_above = 0.0;
+  for (std::size_t i = 0; i < plain.size(); ++i) most_above = std::max(most_above, reflex[i].foot.z() - plain[i].foot.z());
+  EXPECT_NEAR(most_above, 0.06, 0.005);
+  EXPECT_NEAR(reflex[0].foot.x(), met.x() - 0.03, 1e-3) << "steps back from where it was held";
+
+  // A lag within the threshold, a lag on two ticks only (the estimate's noise), or the
+  // trigger off, is no stumble: the foot swings on as planned.
+  auto same_as_plain = [&](const std::vector<SwingSample>& other, const std::vector<SwingSample>& base) {
+    if (other.size() != base.size()) return false;
+    for (std::size_t i = 0; i < other.size(); ++i)
+      if (std::abs(other[i].foot.z() - base[i].foot.z()) > 1e-9) return false;
+    return true;
+  };
+  EXPECT_TRUE(same_as_plain(swing_after_contact(0.06, 0.4, nullptr, 0.07, 0.06), plain));
+  EXPECT_TRUE(same_as_plain(swing_after_contact(0.06, 0.4, nullptr, 0.0, 0.06), plain));
+  EXPECT_TRUE(same_as_plain(swing_after_contact(0.06, 0.4, nullptr, 0.04, 0.06, 2),
+                            swing_after_contact(0.0, 0.4, nullptr, 0.0, 0.06, 2)));
 }
 
 TEST(StumbleReflex, AContactWhileTheFootIsStillLeavingTheGroundIsNoStumble) {

@@ -238,6 +238,43 @@ TEST(RobustSampling, FeasibilityPenalisesShufflingAndCrouchingOnly) {
   rollout::RolloutMetrics grounded = walking;
   grounded.flight_fraction = 0.01;
   EXPECT_NEAR(optimize::feasibility_penalty(s, grounded), 1000 * (0.08 - 0.01), 1e-9);
+
+  // The robot's limits: a tenth per rad/s over the peak joint speed, a hundredth per W.
+  s.nominal_flight_min = 0;
+  s.nominal_joint_speed_max_radps = 10;
+  s.nominal_power_max_w = 180;
+  rollout::RolloutMetrics within = walking;
+  within.peak_joint_speed_radps = 9.9;
+  within.peak_power_w = 175;
+  EXPECT_EQ(optimize::feasibility_penalty(s, within), 0.0);
+  rollout::RolloutMetrics fast_joints = within;
+  fast_joints.peak_joint_speed_radps = 12.5;
+  EXPECT_NEAR(optimize::feasibility_penalty(s, fast_joints), 1000 * 0.1 * 2.5, 1e-9);
+  rollout::RolloutMetrics hot = within;
+  hot.peak_power_w = 230;
+  EXPECT_NEAR(optimize::feasibility_penalty(s, hot), 1000 * 0.01 * 50, 1e-9);
+}
+
+// The nominal roll-out can run noise-free, as `pronk eval` does, so that the limits are
+// checked where they are met; the other roll-outs keep their noise and their draws.
+TEST(RobustSampling, TheNominalRollOutCanRunWithoutNoiseAndTheOthersDrawAsBefore) {
+  optimize::ScenarioSampling s;
+  s.rollouts = 5;
+  const auto noisy = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  s.nominal_noise_free = 1;
+  const auto clean = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  ASSERT_EQ(clean.size(), noisy.size());
+  EXPECT_TRUE(noisy[0].sensor_noise);
+  EXPECT_FALSE(clean[0].sensor_noise);
+  for (std::size_t k = 1; k < clean.size(); ++k) {
+    EXPECT_TRUE(clean[k].sensor_noise) << k;
+    EXPECT_EQ(clean[k].noise_seed, noisy[k].noise_seed) << k;
+    EXPECT_EQ(clean[k].terrain, noisy[k].terrain) << k;
+    EXPECT_EQ(clean[k].pushes.size(), noisy[k].pushes.size()) << k;
+  }
+  // Without a nominal roll-out every roll-out is disturbed and noisy, flag or not.
+  s.include_nominal = 0;
+  EXPECT_TRUE(optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0)[0].sensor_noise);
 }
 
 // The GUI's Stress button watches and stops the suite through RunControl.
