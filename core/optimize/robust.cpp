@@ -28,7 +28,10 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
       sc.place.path_share = lo + rng.uniform() * (s.obstacle_share_max - lo);
     }
     const bool nominal = k == 0 && s.include_nominal >= 0.5;
-    if (noise_scale > 0 && !(nominal && s.nominal_noise_free >= 0.5)) {
+    // The candidates' setups carry the stage's noise (GaitOptimizer::stage_setup): the
+    // noise-free nominal roll-out takes it off.
+    sc.noise_free = nominal && s.nominal_noise_free >= 0.5;
+    if (noise_scale > 0 && !sc.noise_free) {
       sc.sensor_noise = true;
       sc.noise_scale = noise_scale;
       sc.noise_seed = noise_seed;

@@ -35,6 +35,11 @@ ScenarioResult run_scenario(const model::RobotModel& model, const Setup& setup_i
     setup.simulation.sensor = n;
     setup.simulation.seed = sc.noise_seed;
   }
+  if (sc.noise_free) {
+    const double contact_threshold_n = setup.simulation.sensor.contact_force_n;   // a threshold, not noise
+    setup.simulation.sensor = SensorNoise{};
+    setup.simulation.sensor.contact_force_n = contact_threshold_n;
+  }
   setup.simulation.actuator.delay_s += sc.extra_delay_s;
   if (sc.engine) setup.simulation.engine = *sc.engine;
 

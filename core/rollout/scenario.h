@@ -48,6 +48,9 @@ struct Scenario {
   bool sensor_noise = false;        // robot-like noise (SensorNoise::robot_like)
   double noise_scale = 1.0;         // of the robot-like level
   double noise_seed = 1;
+  // No sensor noise at all, whatever the setup carries: the robust cost's noise-free
+  // nominal roll-out, whose setup carries the curriculum stage's noise (optimize/robust.h).
+  bool noise_free = false;
   double extra_delay_s = 0.0;       // added to the actuators' delay
   // The physics engine of this roll-out instead of the setup's (the robust cost's
   // cross-engine roll-outs, optimize/robust.h); none: the setup's.

@@ -70,6 +70,21 @@ TEST(Scenario, AStrongPushMakesTheRobotFall) {
   EXPECT_FALSE(calm.metrics.fell) << calm.metrics.fall_reason;
 }
 
+// A noise-free scenario takes off the noise its setup carries (the optimizer's stage
+// noise), and only that: the roll-out is the noise-free setup's to the last bit.
+TEST(Scenario, ANoiseFreeScenarioRunsTheSetupWithoutItsSensorNoise) {
+  rollout::Setup noisy = walking_trot();
+  noisy.simulation.sensor = rollout::SensorNoise::robot_like();   // same seed: the IMU's and encoders' own noise alike
+  rollout::Scenario clean;
+  clean.noise_free = true;
+  const auto quiet = rollout::run_scenario(starleth(), walking_trot(), rollout::Scenario{}, 3.0);
+  const auto noisy_run = rollout::run_scenario(starleth(), noisy, rollout::Scenario{}, 3.0);
+  const auto cleaned = rollout::run_scenario(starleth(), noisy, clean, 3.0);
+  EXPECT_NE(noisy_run.metrics.peak_joint_speed_radps, quiet.metrics.peak_joint_speed_radps);
+  EXPECT_EQ(cleaned.metrics.peak_joint_speed_radps, quiet.metrics.peak_joint_speed_radps);
+  EXPECT_EQ(cleaned.metrics.forward_distance_m, quiet.metrics.forward_distance_m);
+}
+
 TEST(Scenario, StepUpIsReachedAndClimbed) {
   rollout::Scenario s;
   s.terrain = rollout::TerrainKind::StepUp;
@@ -265,9 +280,12 @@ TEST(RobustSampling, TheNominalRollOutCanRunWithoutNoiseAndTheOthersDrawAsBefore
   const auto clean = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
   ASSERT_EQ(clean.size(), noisy.size());
   EXPECT_TRUE(noisy[0].sensor_noise);
+  EXPECT_FALSE(noisy[0].noise_free);
   EXPECT_FALSE(clean[0].sensor_noise);
+  EXPECT_TRUE(clean[0].noise_free);
   for (std::size_t k = 1; k < clean.size(); ++k) {
     EXPECT_TRUE(clean[k].sensor_noise) << k;
+    EXPECT_FALSE(clean[k].noise_free) << k;
     EXPECT_EQ(clean[k].noise_seed, noisy[k].noise_seed) << k;
     EXPECT_EQ(clean[k].terrain, noisy[k].terrain) << k;
     EXPECT_EQ(clean[k].pushes.size(), noisy[k].pushes.size()) << k;
