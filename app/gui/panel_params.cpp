@@ -25,7 +25,7 @@ const std::vector<Group>& groups() {
   static const std::vector<Group> g = {
       {"Gait (APS)", {"gait."}, true},
       {"Motion: body heights", {"motion.hip_height"}, false},
-      {"Motion: swing", {"motion.swing_"}, false},
+      {"Motion: swing", {"motion.swing_", "motion.stumble_"}, false},
       {"Motion: foot placement", {"motion.placement_", "motion.foot_offset"}, false},
       {"Motion: CoM", {"motion.com_"}, false},
       {"VMC gains", {"control.vmc."}, true},
