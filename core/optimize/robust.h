@@ -28,9 +28,11 @@ namespace pronk::optimize {
 struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   double rollouts = 0;              // per candidate (a whole number); 0: one nominal roll-out
   double include_nominal = 1;       // 1: the first roll-out is undisturbed (with the stage's noise)
-  // 1: and noise-free too, as `pronk eval` runs it. The robot's limits are checked there
-  // (below): the stress model's 1 cm white noise on the base position alone puts every
-  // gait's swing joints at 13-15 rad/s, so a limit checked under noise no gait can meet.
+  // 1: and free of the stage's white sensor noise, as `pronk eval` runs it (the IMU's and
+  // encoders' own noise stay, drawn from the roll-out's seed). The robot's limits are
+  // checked there (below): the stress model's 1 cm white noise on the base position alone
+  // puts every gait's swing joints at 13-15 rad/s, so a limit checked under noise no gait
+  // can meet.
   double nominal_noise_free = 0;
   // Each randomized roll-out draws one kind of disturbance (push, step, plank, friction,
   // payload) with equal chances; the probabilities below then say how often that kind
@@ -107,8 +109,8 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
 double robust_cost(const std::vector<double>& costs, double worst_weight);
 
 // feasibility_weight * (speed shortfall [m/s] + apex shortfall [m] + flight shortfall +
-// the limits' excess, scaled as above) of the first roll-out; 0 when the checks are off or met. A command below 0.05 m/s (turning or
-// trotting in place) has no speed check.
+// the limits' excess, scaled as above) of the first roll-out; 0 when the checks are off
+// or met. A command below 0.05 m/s (turning or trotting in place) has no speed check.
 double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics& first);
 
 }  // namespace pronk::optimize
