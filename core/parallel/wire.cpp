@@ -105,6 +105,7 @@ void write_scenario(WireWriter& w, const rollout::Scenario& s) {
   w.u64(s.sensor_noise);
   w.f64(s.noise_scale);
   w.f64(s.noise_seed);
+  w.u64(s.noise_free);
   w.f64(s.extra_delay_s);
   w.u64(s.engine ? 1 + static_cast<std::uint64_t>(*s.engine) : 0);
 }
@@ -137,6 +138,7 @@ rollout::Scenario read_scenario(WireReader& r) {
   s.sensor_noise = r.u64() != 0;
   s.noise_scale = r.f64();
   s.noise_seed = r.f64();
+  s.noise_free = r.u64() != 0;
   s.extra_delay_s = r.f64();
   const std::uint64_t engine = r.u64();
   if (engine > 1 + static_cast<std::uint64_t>(sim::EngineKind::MuJoCo)) throw WireError("a farm message holds an unknown engine");

@@ -103,6 +103,7 @@ TEST(Wire, EveryScenarioFieldArrives) {
   s.sensor_noise = true;
   s.noise_scale = 0.7;
   s.noise_seed = 12345;
+  s.noise_free = true;
   s.extra_delay_s = 0.0025;
   s.engine = sim::EngineKind::MuJoCo;
   const rollout::Scenario b = round_trip(s, parallel::write_scenario, parallel::read_scenario);
@@ -125,11 +126,12 @@ TEST(Wire, EveryScenarioFieldArrives) {
   EXPECT_EQ(b.sensor_noise, s.sensor_noise);
   EXPECT_EQ(b.noise_scale, s.noise_scale);
   EXPECT_EQ(b.noise_seed, s.noise_seed);
+  EXPECT_EQ(b.noise_free, s.noise_free);
   EXPECT_EQ(b.extra_delay_s, s.extra_delay_s);
   EXPECT_EQ(b.engine, s.engine);
   // A field added to Scenario changes its size: add it to parallel/wire.cpp and above,
   // then update this number.
-  EXPECT_EQ(sizeof(rollout::Scenario), 192u);
+  EXPECT_EQ(sizeof(rollout::Scenario), 200u);
   // No ground friction given stays none.
   const rollout::Scenario plain = round_trip(rollout::Scenario{}, parallel::write_scenario, parallel::read_scenario);
   EXPECT_FALSE(plain.ground_friction.has_value());
