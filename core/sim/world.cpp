@@ -57,16 +57,11 @@ void World::read_state() {
   s.tau = tau_;
   s.tau_commanded = tau_commanded_;
   s.clamped = clamped_;
-  const Eigen::Matrix3d R = s.base_pose.linear();
+  // The feet and the centre of mass from pronk's own kinematics, the same in either engine.
   std::array<model::LegFrames, kNumLegs> legs;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const model::LegJoints q = s.q.segment<3>(3 * leg);
-    const model::LegFrames& frames = legs[leg] = model_.leg_frames(leg, q);
-    const Vec3 p = frames[3].translation();
-    FootState& f = s.feet[leg];
-    f.position = s.base_pose * p;
-    f.velocity = s.base_linear_velocity + s.base_angular_velocity.cross(R * p) +
-                 R * (model_.foot_jacobian(leg, frames) * s.dq.segment<3>(3 * leg));
+    legs[leg] = model_.leg_frames(leg, s.q.segment<3>(3 * leg));
+    s.feet[leg].position = s.base_pose * legs[leg][3].translation();
   }
   s.com = s.base_pose * model_.com(legs);
 }

@@ -46,7 +46,6 @@ struct TerrainBox {
 
 struct FootState {
   Vec3 position;                // foot centre, world [m]
-  Vec3 velocity;                // world [m/s]
   bool contact = false;         // any contact point with the ground or terrain
   Vec3 force = Vec3::Zero();    // contact force on the foot, summed over contact points, world [N]
 };
