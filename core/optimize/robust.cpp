@@ -27,7 +27,7 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
       const double lo = std::min(s.obstacle_share_min, s.obstacle_share_max);
       sc.place.path_share = lo + rng.uniform() * (s.obstacle_share_max - lo);
     }
-    const bool nominal = k == 0 && s.include_nominal >= 0.5;
+    const bool nominal = k < nominal_rollouts(s);
     // The candidates' setups carry the stage's noise (GaitOptimizer::stage_setup): the
     // noise-free nominal roll-out takes it off.
     sc.noise_free = nominal && s.nominal_noise_free >= 0.5;
@@ -85,6 +85,11 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
   return out;
 }
 
+int nominal_rollouts(const ScenarioSampling& s) {
+  if (s.include_nominal < 0.5) return 0;
+  return s.nominal_in_both_engines >= 0.5 && s.cross_engine >= 0.5 && std::lround(s.rollouts) >= 2 ? 2 : 1;
+}
+
 double robust_cost(const std::vector<double>& costs, double worst_weight) {
   if (costs.empty()) return 0.0;
   double sum = 0, worst = costs[0];
@@ -114,6 +119,13 @@ double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetr
     shortfall += 0.1 * std::max(0.0, first.peak_joint_speed_radps - s.nominal_joint_speed_max_radps);
   if (s.nominal_power_max_w > 0) shortfall += 0.01 * std::max(0.0, first.peak_power_w - s.nominal_power_max_w);
   return s.feasibility_weight * shortfall;
+}
+
+double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics* rollouts, std::size_t count) {
+  const std::size_t n = std::min<std::size_t>(count, static_cast<std::size_t>(std::max(1, nominal_rollouts(s))));
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, feasibility_penalty(s, rollouts[i]));
+  return worst;
 }
 
 }  // namespace pronk::optimize

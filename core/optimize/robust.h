@@ -15,6 +15,7 @@
 // candidate (the nominal one by default) must reach a share of the commanded speed and a
 // mean body apex per stride; each metre per second or metre short costs
 // feasibility_weight, on the scale of a fall, so no amount of robustness pays for it.
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,11 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   // 1: every second roll-out (k odd) runs in the other engine (Bullet <-> MuJoCo), so that a
   // gait cannot lean on one engine's contact model (issue 11); 0: all in the setup's.
   double cross_engine = 0;
+  // 1 (with cross_engine and include_nominal): the second roll-out is nominal too, run in
+  // the other engine, and the checks above apply to the worse of the two. A limit checked
+  // in one engine only lets the gait lean on the other's contact model: a fast trot kept
+  // within 10 rad/s in Bullet peaked at 13.3 in MuJoCo (docs/results.md, session 16).
+  double nominal_in_both_engines = 0;
   // Where a step or a plank stands: at a share of the commanded path drawn in [min, max]
   // for each roll-out. With one fixed place (both 0: the stress suite's 0.35) a gait can
   // learn where its feet land at the edge, and then meets a step one stride later
@@ -93,6 +99,7 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     f(std::string_view("nominal_power_max_w"), s.nominal_power_max_w, param::with_typical(closed(0.0, 5000.0), 0.0, 300.0));
     f(std::string_view("feasibility_weight"), s.feasibility_weight, param::with_typical(closed(0.0, 1e6), 0.0, 2000.0));
     f(std::string_view("cross_engine"), s.cross_engine, closed(0.0, 1.0));
+    f(std::string_view("nominal_in_both_engines"), s.nominal_in_both_engines, closed(0.0, 1.0));
     f(std::string_view("obstacle_share_min"), s.obstacle_share_min, closed(0.0, 1.0));
     f(std::string_view("obstacle_share_max"), s.obstacle_share_max, closed(0.0, 1.0));
   }
@@ -108,9 +115,16 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
 // mean + worst_weight * (max - mean).
 double robust_cost(const std::vector<double>& costs, double worst_weight);
 
+// How many of the first roll-outs are nominal: 0, 1, or 2 with nominal_in_both_engines.
+int nominal_rollouts(const ScenarioSampling& s);
+
 // feasibility_weight * (speed shortfall [m/s] + apex shortfall [m] + flight shortfall +
 // the limits' excess, scaled as above) of the first roll-out; 0 when the checks are off
 // or met. A command below 0.05 m/s (turning or trotting in place) has no speed check.
 double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics& first);
+
+// The largest feasibility_penalty of a candidate's nominal roll-outs (its first
+// nominal_rollouts() of `rollouts`, at least the first).
+double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics* rollouts, std::size_t count);
 
 }  // namespace pronk::optimize

@@ -19,6 +19,11 @@ std::vector<param::FieldError> OptimizationSettings::validate() const {
   if (population != 0 && population < 2) bad("optimization.population", "must be 0 (automatic) or >= 2");
   if (scenarios.cross_engine >= 0.5 && !sim::mujoco_available())
     bad("optimization.scenarios.cross_engine", "is 1, but this build has no MuJoCo (install libmujoco-dev and rebuild)");
+  if (scenarios.nominal_in_both_engines >= 0.5 &&
+      (scenarios.cross_engine < 0.5 || scenarios.include_nominal < 0.5 || std::lround(scenarios.rollouts) < 2))
+    bad("optimization.scenarios.nominal_in_both_engines",
+        "is 1, expected cross_engine 1, include_nominal 1 and rollouts >= 2 with it (its second nominal roll-out runs in "
+        "the other engine)");
   if (!(seed >= 0) || seed != std::floor(seed) || seed > 9007199254740992.0)
     bad("optimization.seed", "is " + param::Range::format(seed) + ", expected a whole number >= 0");
   if (!(sigma0 > 0 && sigma0 <= 1)) bad("optimization.sigma0", "is " + param::Range::format(sigma0) + ", expected a value in (0, 1]");

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "optimize/gait_optimizer.h"
+#include "sim/world.h"
 
 using namespace pronk;
 using namespace pronk::optimize;
@@ -146,4 +147,14 @@ TEST(GaitOptimizer, BadSettingsAreErrorsNotCrashes) {
   o = four_gains();
   o.evaluations = 0;
   EXPECT_THROW(GaitOptimizer(starleth(), trot(), o, 1), ParamSpaceError);
+  // A second nominal roll-out in the other engine needs the other engine and a roll-out for it.
+  o = four_gains();
+  o.scenarios.rollouts = 4;
+  o.scenarios.nominal_in_both_engines = 1;
+  const auto errors = o.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].path, "optimization.scenarios.nominal_in_both_engines");
+  EXPECT_NE(errors[0].message.find("expected cross_engine 1"), std::string::npos) << errors[0].message;
+  o.scenarios.cross_engine = 1;
+  EXPECT_TRUE(o.validate().empty() || !sim::mujoco_available());
 }

@@ -295,6 +295,52 @@ TEST(RobustSampling, TheNominalRollOutCanRunWithoutNoiseAndTheOthersDrawAsBefore
   EXPECT_TRUE(optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0)[0].sensor_noise);
 }
 
+// With nominal_in_both_engines the second roll-out is nominal too, in the other engine,
+// and the limits count in the engine where the gait is worse; the later draws stay.
+TEST(RobustSampling, ASecondNominalRollOutRunsInTheOtherEngineAndTheWorseDecides) {
+  optimize::ScenarioSampling s;
+  s.rollouts = 4;
+  s.cross_engine = 1;
+  s.nominal_noise_free = 1;
+  const auto one = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  s.nominal_in_both_engines = 1;
+  EXPECT_EQ(optimize::nominal_rollouts(s), 2);
+  const auto two = optimize::sample_scenarios(s, walking_trot(), 3, 7, 1.0, 1.0);
+  ASSERT_EQ(two.size(), 4u);
+  EXPECT_NE(two[0].engine, two[1].engine);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(two[k].noise_free) << k;
+    EXPECT_FALSE(two[k].sensor_noise) << k;
+    EXPECT_TRUE(two[k].pushes.empty()) << k;
+    EXPECT_EQ(two[k].terrain, rollout::TerrainKind::None) << k;
+    EXPECT_FALSE(two[k].payload_kg > 0) << k;
+  }
+  // The sampled one drew a disturbance in this generation, so the flag changed it.
+  EXPECT_TRUE(!one[1].pushes.empty() || one[1].terrain != rollout::TerrainKind::None || one[1].payload_kg > 0 ||
+              one[1].ground_friction.has_value());
+  for (std::size_t k = 2; k < two.size(); ++k) {
+    EXPECT_EQ(two[k].noise_seed, one[k].noise_seed) << k;
+    EXPECT_EQ(two[k].terrain, one[k].terrain) << k;
+    EXPECT_EQ(two[k].engine, one[k].engine) << k;
+  }
+
+  s.nominal_joint_speed_max_radps = 10;
+  std::vector<rollout::RolloutMetrics> m(4);
+  for (auto& r : m) {
+    r.command_speed_mps = 0.0;
+    r.peak_joint_speed_radps = 9.0;
+  }
+  m[1].peak_joint_speed_radps = 13.0;   // over in the other engine only
+  m[2].peak_joint_speed_radps = 30.0;   // a disturbed roll-out: not checked
+  EXPECT_NEAR(optimize::feasibility_penalty(s, m.data(), m.size()), 1000 * 0.1 * 3.0, 1e-9);
+  s.nominal_in_both_engines = 0;
+  EXPECT_EQ(optimize::feasibility_penalty(s, m.data(), m.size()), 0.0);
+  // Without cross_engine there is no other engine, so one nominal roll-out.
+  s.nominal_in_both_engines = 1;
+  s.cross_engine = 0;
+  EXPECT_EQ(optimize::nominal_rollouts(s), 1);
+}
+
 // The GUI's Stress button watches and stops the suite through RunControl.
 TEST(StressSuite, ProgressCountsEveryRollOutInOrderAndLeavesTheReportAlone) {
   const rollout::StressOptions o{1.0, 1, 2};
