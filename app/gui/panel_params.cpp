@@ -31,7 +31,7 @@ const std::vector<Group>& groups() {
       {"VMC gains", {"control.vmc."}, true},
       {"Force distribution (S, W)", {"control.force."}, false},
       {"Leg control", {"control.legs."}, false},
-      {"Contact, control rate", {"control.contact.", "control.control_rate"}, false},
+      {"Contact, control rate", {"control.contact.", "control.control_rate", "control.base_position_filter"}, false},
       {"Command profile", {"command."}, false},
       {"Simulation, sensors", {"simulation."}, false},
   };

@@ -51,6 +51,7 @@ void Controller::reset() {
   contact_.reset();
   joined_.fill(false);
   slippery_left_s_ = 0.0;
+  position_filter_.reset();
   tick_ = {};
 }
 
@@ -76,7 +77,17 @@ void Controller::begin_transition(const gait::ApsParams& gait, const motion::Mot
     follower_.begin_now(params_, params);
 }
 
-const JointCommand& Controller::update(double dt, const Measurement& m, const motion::Command& command) {
+const JointCommand& Controller::update(double dt, const Measurement& sensed, const motion::Command& command) {
+  position_filter_.set_time_constant(params_.base_position_filter_s);
+  const Measurement* in = &sensed;
+  if (params_.base_position_filter_s > 0.0) {
+    filtered_ = sensed;
+    filtered_.base_position = position_filter_.update(sensed.base_position, sensed.base_linear_velocity, dt);
+    in = &filtered_;
+  } else {
+    position_filter_.reset();   // switched on later, it starts from that tick's measurement
+  }
+  const Measurement& m = *in;
   const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
   // The measured joints' forward kinematics, once per leg for everything below.
   std::array<model::LegFrames, 4> frames;

@@ -16,6 +16,7 @@
 #include "control/controller_params.h"
 #include "control/force_distribution.h"
 #include "control/joint_command.h"
+#include "control/position_filter.h"
 #include "gait/aps.h"
 #include "gait/transition_follower.h"
 #include "model/robot_model.h"
@@ -88,6 +89,8 @@ class Controller {
   // does not leave the body unsupported (the bound's hind pair would).
   std::array<bool, 4> joined_{};
   double slippery_left_s_ = 0.0;   // time the feet still plan with the slippery cone
+  PositionFilter position_filter_;
+  Measurement filtered_;           // the tick's measurement with the filtered base position
   std::shared_ptr<const ForceDistributionSolver> solver_;
   ControlTick tick_;
 };

@@ -67,6 +67,9 @@ struct ControllerParams : param::Visitable<ControllerParams> {
   LegControlParams legs;
   ContactParams contact;
   double control_rate_hz = 400.0;   // starleth.md: 2.5 ms
+  // Time constant [s] of the complementary filter on the measured base position
+  // (control/position_filter.h); 0, the default, is off.
+  double base_position_filter_s = 0.0;
   bool operator==(const ControllerParams&) const = default;
 
   std::vector<param::FieldError> validate(std::string_view prefix = "control.") const;
@@ -87,6 +90,8 @@ struct ControllerParams : param::Visitable<ControllerParams> {
     s.legs.visit(prefixed("legs"));
     s.contact.visit(prefixed("contact"));
     f(std::string_view("control_rate_hz"), s.control_rate_hz, param::with_typical(param::closed(50.0, 2000.0), 100.0, 1000.0));
+    f(std::string_view("base_position_filter_s"), s.base_position_filter_s,
+      param::with_typical(param::closed(0.0, 0.2), 0.0, 0.05));
   }
 };
 

@@ -1,9 +1,13 @@
 // Virtual model control, the contact state machine and leg control on their own.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "control/contact_state.h"
 #include "control/controller_params.h"
 #include "control/leg_control.h"
+#include "control/position_filter.h"
 #include "control/virtual_model.h"
 #include "model/robot_model.h"
 
@@ -134,4 +138,43 @@ TEST(ControllerParams, ValidationNamesTheField) {
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0].path, "control.vmc.kp_pitch");
   EXPECT_EQ(errors[1].path, "control.force.friction_coefficient");
+}
+
+// The filter passes a ramp through without lag (it predicts with the velocity), takes
+// most of a white jitter out, and with tau 0 is no filter at all.
+TEST(PositionFilter, TracksARampAndTakesTheJitterOut) {
+  const double dt = 0.0025;
+  const Vector3d v(1.0, -0.2, 0.05);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  PositionFilter filter(0.02), off(0.0);
+  double raw_sq = 0, filtered_sq = 0, clean_error = 0;
+  PositionFilter clean(0.02);
+  int n = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const Vector3d truth = Vector3d(0.3, 0.1, 0.42) + k * dt * v;
+    const Vector3d measured = truth + Vector3d(noise(rng), noise(rng), noise(rng));
+    const Vector3d f = filter.update(measured, v, dt);
+    EXPECT_EQ(off.update(measured, v, dt), measured);
+    clean_error = std::max(clean_error, (clean.update(truth, v, dt) - truth).norm());
+    if (k < 100) continue;   // past its start
+    raw_sq += (measured - truth).squaredNorm();
+    filtered_sq += (f - truth).squaredNorm();
+    ++n;
+  }
+  EXPECT_LT(clean_error, 1e-9);
+  // tau / dt = 8 ticks: the jitter's variance falls by about 2 tau / dt + 1 = 17 times.
+  EXPECT_LT(std::sqrt(filtered_sq / n), 0.35 * std::sqrt(raw_sq / n));
+}
+
+TEST(PositionFilter, FollowsAJumpWithinAFewTimeConstantsAndStartsFromItsFirstReading) {
+  const double dt = 0.0025, tau = 0.02;
+  PositionFilter f(tau);
+  EXPECT_EQ(f.update(Vector3d(1, 2, 3), Vector3d::Zero(), dt), Vector3d(1, 2, 3));
+  Vector3d p;
+  for (int k = 0; k < static_cast<int>(3 * tau / dt); ++k) p = f.update(Vector3d(1, 2, 3.1), Vector3d::Zero(), dt);
+  EXPECT_NEAR(p.z(), 3.1, 0.1 * std::exp(-2.5));   // three time constants: within e^-2.5 of the step
+  EXPECT_LT(p.z(), 3.1);
+  f.reset();
+  EXPECT_EQ(f.update(Vector3d(5, 5, 5), Vector3d::Zero(), dt), Vector3d(5, 5, 5));
 }
