@@ -112,6 +112,24 @@ TEST(Locomotion, TrotSurvivesSensorNoise) {
   EXPECT_GT(m.forward_distance_m, 1.0);
 }
 
+// The stress suite's white jitter of the base position reaches the swing feet's targets
+// and whips the shanks; the controller's position filter keeps it out.
+TEST(Locomotion, ThePositionFilterCalmsTheJointsUnderSensorNoise) {
+  rollout::Setup s = walking_trot();
+  s.simulation.sensor = SensorNoise::robot_like();
+  s.simulation.seed = 7;
+  const auto raw = run_rollout(starleth(), s, {8.0, true}).metrics;
+  s.control.base_position_filter_s = 0.02;
+  const auto filtered = run_rollout(starleth(), s, {8.0, true}).metrics;
+  ASSERT_FALSE(raw.fell) << raw.fall_reason;
+  ASSERT_FALSE(filtered.fell) << filtered.fall_reason;
+  EXPECT_LT(filtered.peak_joint_speed_radps, raw.peak_joint_speed_radps - 1.0)
+      << raw.peak_joint_speed_radps << " -> " << filtered.peak_joint_speed_radps;
+  EXPECT_LT(filtered.peak_power_w, raw.peak_power_w);
+  // It smooths the position only: the gait still runs its speed.
+  EXPECT_NEAR(filtered.steady_speed_mps, raw.steady_speed_mps, 0.03);
+}
+
 TEST(Locomotion, SameSetupAndSeedGiveBitIdenticalRollouts) {
   rollout::Setup s = walking_trot();
   s.simulation.sensor = SensorNoise::robot_like();
