@@ -194,7 +194,13 @@ RobotModel RobotModel::parse(std::string_view xml, const std::string& source, co
   Loader L{source};
   // urdfdom reports parse errors through console_bridge; pronk reports them itself.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(std::string(xml));
+  // TinyXML 2.6.2 (under urdfdom) can step over a text's terminating NUL: after a
+  // truncated multi-byte UTF-8 sequence at the very end it reads past the buffer (found
+  // by fuzz_urdf). NUL padding ends the text for it at the same place and keeps those
+  // steps inside the buffer.
+  std::string padded(xml);
+  padded.append(8, '\0');
+  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(padded);
   if (!parsed) L.fail("not a valid URDF robot description (XML or URDF structure is malformed)");
   const urdf::Link* root = parsed->getRoot().get();
   if (!root) L.fail("the URDF has no root link");
