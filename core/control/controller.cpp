@@ -78,16 +78,13 @@ void Controller::begin_transition(const gait::ApsParams& gait, const motion::Mot
 }
 
 const JointCommand& Controller::update(double dt, const Measurement& sensed, const motion::Command& command) {
-  position_filter_.set_time_constant(params_.base_position_filter_s);
-  const Measurement* in = &sensed;
-  if (params_.base_position_filter_s > 0.0) {
+  const double tau = params_.base_position_filter_s;
+  const Eigen::Vector3d& position = position_filter_.update(sensed.base_position, sensed.base_linear_velocity, dt, tau);
+  if (tau > 0.0) {
     filtered_ = sensed;
-    filtered_.base_position = position_filter_.update(sensed.base_position, sensed.base_linear_velocity, dt);
-    in = &filtered_;
-  } else {
-    position_filter_.reset();   // switched on later, it starts from that tick's measurement
+    filtered_.base_position = position;
   }
-  const Measurement& m = *in;
+  const Measurement& m = tau > 0.0 ? filtered_ : sensed;
   const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
   // The measured joints' forward kinematics, once per leg for everything below.
   std::array<model::LegFrames, 4> frames;

@@ -13,25 +13,25 @@ namespace pronk::control {
 
 class PositionFilter {
  public:
-  // tau <= 0: no filtering, update() returns the measured position.
-  explicit PositionFilter(double tau_s = 0.0) : tau_s_(tau_s) {}
-  void set_time_constant(double tau_s) { tau_s_ = tau_s; }
   // The next tick starts over from its measurement.
   void reset() { started_ = false; }
 
-  const Eigen::Vector3d& update(const Eigen::Vector3d& measured, const Eigen::Vector3d& velocity, double dt) {
-    if (!(tau_s_ > 0.0) || !started_) {
+  // One tick with time constant tau_s (the controller's parameter, so a live change acts
+  // at once); tau_s <= 0 is no filtering: the measured position, and the next tick with a
+  // time constant starts over from its measurement.
+  const Eigen::Vector3d& update(const Eigen::Vector3d& measured, const Eigen::Vector3d& velocity, double dt,
+                                double tau_s) {
+    if (!(tau_s > 0.0) || !started_) {
       position_ = measured;
-      started_ = tau_s_ > 0.0;
+      started_ = tau_s > 0.0;
       return position_;
     }
     const Eigen::Vector3d predicted = position_ + dt * velocity;
-    position_ = predicted + (dt / (tau_s_ + dt)) * (measured - predicted);
+    position_ = predicted + (dt / (tau_s + dt)) * (measured - predicted);
     return position_;
   }
 
  private:
-  double tau_s_;
   bool started_ = false;
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
 };

@@ -147,16 +147,16 @@ TEST(PositionFilter, TracksARampAndTakesTheJitterOut) {
   const Vector3d v(1.0, -0.2, 0.05);
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 0.01);
-  PositionFilter filter(0.02), off(0.0);
+  PositionFilter filter, off;
   double raw_sq = 0, filtered_sq = 0, clean_error = 0;
-  PositionFilter clean(0.02);
+  PositionFilter clean;
   int n = 0;
   for (int k = 0; k < 4000; ++k) {
     const Vector3d truth = Vector3d(0.3, 0.1, 0.42) + k * dt * v;
     const Vector3d measured = truth + Vector3d(noise(rng), noise(rng), noise(rng));
-    const Vector3d f = filter.update(measured, v, dt);
-    EXPECT_EQ(off.update(measured, v, dt), measured);
-    clean_error = std::max(clean_error, (clean.update(truth, v, dt) - truth).norm());
+    const Vector3d f = filter.update(measured, v, dt, 0.02);
+    EXPECT_EQ(off.update(measured, v, dt, 0.0), measured);
+    clean_error = std::max(clean_error, (clean.update(truth, v, dt, 0.02) - truth).norm());
     if (k < 100) continue;   // past its start
     raw_sq += (measured - truth).squaredNorm();
     filtered_sq += (f - truth).squaredNorm();
@@ -169,12 +169,12 @@ TEST(PositionFilter, TracksARampAndTakesTheJitterOut) {
 
 TEST(PositionFilter, FollowsAJumpWithinAFewTimeConstantsAndStartsFromItsFirstReading) {
   const double dt = 0.0025, tau = 0.02;
-  PositionFilter f(tau);
-  EXPECT_EQ(f.update(Vector3d(1, 2, 3), Vector3d::Zero(), dt), Vector3d(1, 2, 3));
+  PositionFilter f;
+  EXPECT_EQ(f.update(Vector3d(1, 2, 3), Vector3d::Zero(), dt, tau), Vector3d(1, 2, 3));
   Vector3d p;
-  for (int k = 0; k < static_cast<int>(3 * tau / dt); ++k) p = f.update(Vector3d(1, 2, 3.1), Vector3d::Zero(), dt);
+  for (int k = 0; k < static_cast<int>(3 * tau / dt); ++k) p = f.update(Vector3d(1, 2, 3.1), Vector3d::Zero(), dt, tau);
   EXPECT_NEAR(p.z(), 3.1, 0.1 * std::exp(-2.5));   // three time constants: within e^-2.5 of the step
   EXPECT_LT(p.z(), 3.1);
   f.reset();
-  EXPECT_EQ(f.update(Vector3d(5, 5, 5), Vector3d::Zero(), dt), Vector3d(5, 5, 5));
+  EXPECT_EQ(f.update(Vector3d(5, 5, 5), Vector3d::Zero(), dt, tau), Vector3d(5, 5, 5));
 }
