@@ -109,7 +109,7 @@ GenerationReport GaitOptimizer::step() {
         c[j] = rollout_cost(all[i * k + j], settings_.rollout_seconds, settings_.weights, settings_.targets).total;
         any_fell |= all[i * k + j].fell;
       }
-      feasibility[i] = feasibility_penalty(settings_.scenarios, &all[i * k], k);
+      feasibility[i] = feasibility_penalty(settings_.scenarios, std::span(all).subspan(i * k, k));
       robust[i] = robust_cost(c, settings_.scenarios.worst_weight) + feasibility[i];
       // The record shows the first scenario's roll-out (the nominal one by default), and
       // counts the candidate as fallen if any of its roll-outs fell.

@@ -121,10 +121,10 @@ double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetr
   return s.feasibility_weight * shortfall;
 }
 
-double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics* rollouts, std::size_t count) {
-  const std::size_t n = std::min<std::size_t>(count, static_cast<std::size_t>(std::max(1, nominal_rollouts(s))));
+double feasibility_penalty(const ScenarioSampling& s, std::span<const rollout::RolloutMetrics> rollouts) {
+  const std::size_t n = std::min<std::size_t>(rollouts.size(), static_cast<std::size_t>(std::max(1, nominal_rollouts(s))));
   double worst = 0;
-  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, feasibility_penalty(s, rollouts[i]));
+  for (const auto& r : rollouts.first(n)) worst = std::max(worst, feasibility_penalty(s, r));
   return worst;
 }
 

@@ -15,8 +15,8 @@
 // candidate (the nominal one by default) must reach a share of the commanded speed and a
 // mean body apex per stride; each metre per second or metre short costs
 // feasibility_weight, on the scale of a fall, so no amount of robustness pays for it.
-#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -123,8 +123,8 @@ int nominal_rollouts(const ScenarioSampling& s);
 // or met. A command below 0.05 m/s (turning or trotting in place) has no speed check.
 double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics& first);
 
-// The largest feasibility_penalty of a candidate's nominal roll-outs (its first
-// nominal_rollouts() of `rollouts`, at least the first).
-double feasibility_penalty(const ScenarioSampling& s, const rollout::RolloutMetrics* rollouts, std::size_t count);
+// The largest feasibility_penalty of a candidate's nominal roll-outs (the first
+// nominal_rollouts() of its `rollouts`, at least the first).
+double feasibility_penalty(const ScenarioSampling& s, std::span<const rollout::RolloutMetrics> rollouts);
 
 }  // namespace pronk::optimize

@@ -332,9 +332,9 @@ TEST(RobustSampling, ASecondNominalRollOutRunsInTheOtherEngineAndTheWorseDecides
   }
   m[1].peak_joint_speed_radps = 13.0;   // over in the other engine only
   m[2].peak_joint_speed_radps = 30.0;   // a disturbed roll-out: not checked
-  EXPECT_NEAR(optimize::feasibility_penalty(s, m.data(), m.size()), 1000 * 0.1 * 3.0, 1e-9);
+  EXPECT_NEAR(optimize::feasibility_penalty(s, m), 1000 * 0.1 * 3.0, 1e-9);
   s.nominal_in_both_engines = 0;
-  EXPECT_EQ(optimize::feasibility_penalty(s, m.data(), m.size()), 0.0);
+  EXPECT_EQ(optimize::feasibility_penalty(s, m), 0.0);
   // Without cross_engine there is no other engine, so one nominal roll-out.
   s.nominal_in_both_engines = 1;
   s.cross_engine = 0;
