@@ -4,12 +4,25 @@
 #   tests/fuzz/smoke.sh BUILD_DIR [SECONDS_PER_TARGET]
 # Inputs, logs and failing inputs go to BUILD_DIR/fuzz-smoke/ (see run.sh); a failing
 # input replays with BUILD_DIR/tests/fuzz/fuzz_<target> FILE.
+# libFuzzer runs one process on one core, so the targets run side by side, as many at
+# once as the machine has cores (PRONK_FUZZ_JOBS overrides): each still gets its SECONDS
+# of one core, and the stage's wall time is divided by the core count.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:?usage: smoke.sh BUILD_DIR [SECONDS_PER_TARGET]}"
 seconds="${2:-25}"
+jobs="${PRONK_FUZZ_JOBS:-$(nproc)}"
 status=0
+declare -A pid_of=()
+finish_one() {   # waits for any one running target; a failure sets status
+  local done_pid
+  wait -n -p done_pid || status=1
+  unset "pid_of[$done_pid]"
+}
 for target in preset checkpoint history urdf robot gait; do
-  "$here/run.sh" "$build" "$target" 0 "$seconds" "$build/fuzz-smoke" || status=1
+  while [ "${#pid_of[@]}" -ge "$jobs" ]; do finish_one; done
+  "$here/run.sh" "$build" "$target" 0 "$seconds" "$build/fuzz-smoke" &
+  pid_of[$!]=$target
 done
+while [ "${#pid_of[@]}" -gt 0 ]; do finish_one; done
 exit $status
