@@ -134,6 +134,7 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
       m.liftoff = s.foot_position[leg];
       m.swing_start_phase = ls.phase;
       m.stumble_phase = -1.0;
+      m.release_phase = -1.0;
       m.planned_clearance_m = 0.0;
     } else if (ls.state == gait::LegState::Swing && (s.foot_contact[leg] || m.held_back_ticks >= kStumbleHeldBackTicks) && m.stumble_phase < 0.0 &&
                m.planned_clearance_m > kStumbleClearanceM && ls.phase > kStumblePhaseMin && ls.phase < kStumblePhaseMax &&
@@ -149,6 +150,10 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
     } else if (ls.state == gait::LegState::Stance && s.foot_contact[leg] && !m.contact) {
       m.foothold = s.foot_position[leg];
     }
+    if (ls.state == gait::LegState::Swing && m.stumble_phase >= 0.0 && m.release_phase < 0.0 &&
+        params_.stumble_release > 0.0 && ls.phase > m.stumble_phase &&
+        s.foot_position[leg].z() >= m.stumble_foot.z() + params_.stumble_release * params_.stumble_lift_m)
+      m.release_phase = ls.phase;
     m.state = ls.state;
     m.contact = s.foot_contact[leg];
   }
@@ -270,10 +275,12 @@ void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c
     foot.position.z() += params_.stumble_lift_m * up * down;
     foot.velocity.z() += params_.stumble_lift_m * (dup * down + up * ddown);
     // While it rises the foot steps back from what it met and holds there: pressed
-    // against a riser it could not slide up it. Then it swings on to its target.
-    const double hold_end = std::min(1.0, rise_end + kStumbleRise);
-    const double hold = 1.0 - blend(ls.phase, rise_end, hold_end);
-    const double dhold = -blend_derivative(ls.phase, rise_end, hold_end) * rate;
+    // against a riser it could not slide up it. Then it swings on to its target, from the
+    // lift's end or from its release (MotionParams::stumble_release) if that came first.
+    const double hold_start = m.release_phase >= 0.0 ? std::min(rise_end, m.release_phase) : rise_end;
+    const double hold_end = std::min(1.0, hold_start + params_.stumble_resume);
+    const double hold = 1.0 - blend(ls.phase, hold_start, hold_end);
+    const double dhold = -blend_derivative(ls.phase, hold_start, hold_end) * rate;
     const Vec3 back = m.stumble_foot - kStumbleRetractM * (yaw_matrix(measured_heading) * Vec3::UnitX());
     for (int k = 0; k < 2; ++k) {
       const double planned = foot.position[k];

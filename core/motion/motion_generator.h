@@ -66,6 +66,7 @@ class MotionGenerator {
     double stumble_phase = -1.0;      // swing phase of this swing's stumble; < 0: none
     double planned_clearance_m = 0.0; // the last plan's foot height above its lift-off
     Vec3 stumble_foot = Vec3::Zero(); // where the foot met the obstacle
+    double release_phase = -1.0;      // swing phase at which it rose enough to swing on; < 0: not yet
     int held_back_ticks = 0;          // ticks in a row this swing foot lagged past stumble_lag_m
   };
 

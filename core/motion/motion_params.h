@@ -44,6 +44,15 @@ struct MotionParams : param::Visitable<MotionParams> {
   // foot stuck. Needs stumble_lift_m > 0; 0 (the default) turns this trigger off. Swing
   // feet track their plan within about 1.2 cm at 1 m/s, plus the estimate's noise.
   double stumble_lag_m = 0.0;
+  // How the foot, held back from what it met, swings on. It leaves the held point once it
+  // has risen stumble_release x stumble_lift_m above where it met the obstacle (0, the
+  // default: once the lift is complete, a fifth of the swing after the stumble), and
+  // blends back onto its planned path over stumble_resume of the swing. A late stumble
+  // leaves little swing: a foot that waits for the whole lift lands far behind its target
+  // (the fast trot's fore feet on an unseen step up, 25 cm short), while a foot a fifth of
+  // the way up already clears the riser it is stepping back from.
+  double stumble_release = 0.0;
+  double stumble_resume = 0.2;
 
   // Inverted-pendulum foot placement: feedback k_fb (v_ref - v_des) sqrt(h / g),
   // feed-forward gain * v_des T_stance / 2, both clamped to +-step_limit fore-aft and
@@ -95,6 +104,8 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("swing_lateral_start"), s.swing_lateral_start, param::with_typical(param::closed_open(0.0, 1.0), 0.0, 0.6));
     f(std::string_view("stumble_lift_m"), s.stumble_lift_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.1));
     f(std::string_view("stumble_lag_m"), s.stumble_lag_m, param::with_typical(param::closed(0.0, 0.3), 0.0, 0.1));
+    f(std::string_view("stumble_release"), s.stumble_release, param::with_typical(param::closed(0.0, 1.0), 0.0, 0.6));
+    f(std::string_view("stumble_resume"), s.stumble_resume, param::with_typical(param::closed(0.02, 0.5), 0.05, 0.3));
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
     f(std::string_view("placement_integral_gain"), s.placement_integral_gain, param::with_typical(param::closed(0.0, 10.0), 0.0, 3.0));

@@ -313,7 +313,10 @@ namespace {
 // A trot played back with perfect tracking until RF is `phase` into a swing, then one
 // tick on which RF meets something (contact sensed, the foot where it was), then
 // perfect tracking again with RF held where the plan puts it. Returns RF's planned
-// position on each tick after the contact, with its swing phase.
+// position on each tick after the contact, with its swing phase. The base runs steadily
+// at the commanded 0.2 m/s at the plan's height: played back from the plan, the base's
+// velocity would follow the CoM target and with it the swing foot (its CoM weight), and
+// the foot placement would feed back through that velocity.
 struct SwingSample {
   double phase;
   Eigen::Vector3d foot;
@@ -321,11 +324,15 @@ struct SwingSample {
 // With held_back_m > 0 RF meets no sensed contact but lags its plan by that much along x
 // (the trot runs along x) on `held_ticks` ticks in a row, as a foot pressed against a
 // riser does.
-std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase, Eigen::Vector3d* met = nullptr,
-                                             double lag_m = 0.0, double held_back_m = 0.0, int held_ticks = 3) {
-  MotionParams p;
-  p.stumble_lift_m = lift_m;
-  p.stumble_lag_m = lag_m;
+MeasuredState follow_steadily(const MotionPlan& plan, const MeasuredState& prev, double dt, double speed_mps) {
+  MeasuredState s = follow(plan, prev, dt);
+  s.base_position = {prev.base_position.x() + speed_mps * dt, prev.base_position.y(), plan.body.position.z()};
+  s.base_linear_velocity = {speed_mps, 0.0, 0.0};
+  return s;
+}
+
+std::vector<SwingSample> swing_after_contact(const MotionParams& p, double contact_phase, Eigen::Vector3d* met = nullptr,
+                                             double held_back_m = 0.0, int held_ticks = 3) {
   MotionGenerator mg(pattern("trot"), p, geometry());
   const double dt = 0.0025;
   MeasuredState s = standing();
@@ -333,18 +340,18 @@ std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase
   bool was_stance = plan->legs[gait::RF].state == LegState::Stance;
   // Wait for a swing that started in this playback.
   for (int i = 0; i < 4000; ++i) {
-    s = follow(*plan, s, dt);
+    s = follow_steadily(*plan, s, dt, 0.2);
     plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
     const auto& rf = plan->legs[gait::RF];
     if (rf.state == LegState::Stance) was_stance = true;
     if (was_stance && rf.state == LegState::Swing && rf.phase >= contact_phase) break;
   }
-  s = follow(*plan, s, dt);
+  s = follow_steadily(*plan, s, dt, 0.2);
   if (held_back_m > 0.0) {
     for (int k = 1; k < held_ticks; ++k) {
       s.foot_position[gait::RF].x() -= held_back_m;
       plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
-      s = follow(*plan, s, dt);
+      s = follow_steadily(*plan, s, dt, 0.2);
     }
     s.foot_position[gait::RF].x() -= held_back_m;
   } else {
@@ -355,10 +362,26 @@ std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase
   std::vector<SwingSample> out;
   while (plan->legs[gait::RF].state == LegState::Swing) {
     out.push_back({plan->legs[gait::RF].phase, plan->legs[gait::RF].foot_position});
-    s = follow(*plan, s, dt);
+    s = follow_steadily(*plan, s, dt, 0.2);
     plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
   }
   return out;
+}
+
+std::vector<SwingSample> swing_after_contact(double lift_m, double contact_phase, Eigen::Vector3d* met = nullptr,
+                                             double lag_m = 0.0, double held_back_m = 0.0, int held_ticks = 3) {
+  MotionParams p;
+  p.stumble_lift_m = lift_m;
+  p.stumble_lag_m = lag_m;
+  return swing_after_contact(p, contact_phase, met, held_back_m, held_ticks);
+}
+
+// The first sample at which the foot has left the point it was held at (3 cm back from
+// where it met something) by more than 1 mm along x.
+std::size_t first_swing_on(const std::vector<SwingSample>& swing, const Eigen::Vector3d& met) {
+  std::size_t i = 0;
+  while (i < swing.size() && std::abs(swing[i].foot.x() - (met.x() - 0.03)) < 1e-3) ++i;
+  return i;
 }
 
 }  // namespace
@@ -422,4 +445,51 @@ TEST(StumbleReflex, AContactWhileTheFootIsStillLeavingTheGroundIsNoStumble) {
   ASSERT_EQ(plain.size(), reflex.size());
   for (std::size_t i = 0; i < plain.size(); ++i)
     EXPECT_NEAR((reflex[i].foot - plain[i].foot).norm(), 0.0, 1e-12) << "phase " << plain[i].phase;
+}
+
+// stumble_release: the held foot swings on once it has risen that share of the lift above
+// where it met something, before the lift is complete; stumble_resume: how much of the
+// swing it takes to get back onto its path. Either way it lands as planned.
+TEST(StumbleReflex, AReleasedFootSwingsOnBeforeItsLiftIsComplete) {
+  MotionParams p;
+  p.stumble_lift_m = 0.06;
+  Eigen::Vector3d met;
+  const auto waits = swing_after_contact(p, 0.4, &met);
+  p.stumble_release = 0.25;
+  Eigen::Vector3d met_released;
+  const auto released = swing_after_contact(p, 0.4, &met_released);
+  ASSERT_EQ(waits.size(), released.size());
+  ASSERT_GT(waits.size(), 20u);
+  EXPECT_NEAR((met - met_released).norm(), 0.0, 1e-12);
+
+  // Without a release the foot waits for the whole lift (a fifth of the swing); released,
+  // it goes while it is still low: from a quarter of the lift (1.5 cm) up, played back
+  // with perfect tracking, and 1 mm on its way below half the lift.
+  const std::size_t go_waits = first_swing_on(waits, met), go_released = first_swing_on(released, met);
+  ASSERT_LT(go_waits, waits.size());
+  EXPECT_NEAR(waits[go_waits].phase, 0.62, 0.015);
+  EXPECT_GT(waits[go_waits].foot.z() - met.z(), 0.05);
+  EXPECT_LT(released[go_released].phase, 0.5);
+  EXPECT_LT(released[go_released].foot.z() - met.z(), 0.03);
+  // Both lift the foot just as high, and both touch down on the planned path.
+  double top_waits = 0.0, top_released = 0.0;
+  for (std::size_t i = 0; i < waits.size(); ++i) {
+    top_waits = std::max(top_waits, waits[i].foot.z());
+    top_released = std::max(top_released, released[i].foot.z());
+  }
+  EXPECT_NEAR(top_waits, top_released, 1e-9);
+  EXPECT_NEAR((released.back().foot - waits.back().foot).norm(), 0.0, 0.005);
+
+  // A shorter resume is back on the path sooner: a tenth of the swing after the release
+  // the foot is where the default fifth has it only half-way back.
+  p.stumble_resume = 0.1;
+  const auto quick = swing_after_contact(p, 0.4, &met);
+  const auto plain = swing_after_contact(0.0, 0.4);
+  ASSERT_EQ(quick.size(), plain.size());
+  const double release_phase = released[go_released].phase;
+  for (std::size_t i = 0; i < quick.size(); ++i) {
+    if (quick[i].phase < release_phase + 0.11 || quick[i].phase > release_phase + 0.15) continue;
+    EXPECT_NEAR(quick[i].foot.x(), plain[i].foot.x(), 1e-3) << "phase " << quick[i].phase;
+    EXPECT_GT(std::abs(released[i].foot.x() - plain[i].foot.x()), 0.005) << "phase " << quick[i].phase;
+  }
 }
