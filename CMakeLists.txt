@@ -9,8 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# The sanitizer build (scripts/test builds it in build-asan/) only needs the core
-# library and its fast unit tests; GL, video and the GUI stay out of it.
+# The sanitizer build (scripts/test builds it in build-asan/, with PRONK_FUZZ) only needs
+# the core library and its fast unit tests; GL, video and the GUI stay out of it.
 option(PRONK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PRONK_CORE_ONLY "Build only pronk_core and its unit tests" OFF)
 # The ThreadSanitizer build (scripts/test builds it in build-tsan/): the core, the GUI's
@@ -20,9 +20,10 @@ option(PRONK_TSAN "Build with ThreadSanitizer: the threaded code and its tests o
 if(PRONK_TSAN AND PRONK_SANITIZE)
   message(FATAL_ERROR "PRONK_TSAN and PRONK_SANITIZE cannot be combined: ThreadSanitizer excludes AddressSanitizer")
 endif()
-# The libFuzzer build (tests/fuzz/, scripts/test builds it in build-fuzz/ with clang and
-# PRONK_CORE_ONLY): the libraries get coverage instrumentation and ASan + UBSan, the
-# fuzz_* targets link libFuzzer's main; the normal test suite is not built there.
+# The libFuzzer build (tests/fuzz/, clang, with PRONK_CORE_ONLY): the libraries get
+# coverage instrumentation and ASan + UBSan, the fuzz_* targets link libFuzzer's main; the
+# normal test suite is not built there unless PRONK_SANITIZE is on too, as in the
+# build-asan/ of scripts/test, which serves the sanitized unit tests and the fuzz smoke.
 option(PRONK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

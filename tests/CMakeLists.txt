@@ -41,10 +41,14 @@ function(pronk_add_test name)
                        DISCOVERY_TIMEOUT 60 ${filter})
 endfunction()
 
-# The fuzz build (PRONK_FUZZ) builds the fuzz targets only.
+# The fuzz build (PRONK_FUZZ) builds the fuzz targets; with PRONK_SANITIZE as well
+# (scripts/test's build-asan/), the unit tests too, so one clang ASan + UBSan build serves
+# the sanitized unit tests and the fuzz smoke.
 if(PRONK_FUZZ)
   add_subdirectory(fuzz)
-  return()
+  if(NOT PRONK_SANITIZE)
+    return()
+  endif()
 endif()
 
 file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)

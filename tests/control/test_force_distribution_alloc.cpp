@@ -1,7 +1,8 @@
 // The active-set force distribution runs in every control tick of every roll-out, with
 // rollouts in parallel: it must not touch the heap. This executable counts malloc calls
 // (Eigen and operator new both end there) around solves of varied problems.
-// AddressSanitizer owns malloc, so the count is only taken in uninstrumented builds.
+// AddressSanitizer owns malloc, so the count is only taken in uninstrumented builds
+// (gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,7 +11,12 @@
 #include "control/force_distribution.h"
 #include "stance_cases.h"
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PRONK_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(PRONK_ASAN)
 #define PRONK_COUNT_MALLOC 0
 #else
 #define PRONK_COUNT_MALLOC 1
