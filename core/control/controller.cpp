@@ -85,6 +85,7 @@ const JointCommand& Controller::update(double dt, const Measurement& sensed, con
     filtered_.base_position = position;
   }
   const Measurement& m = tau > 0.0 ? filtered_ : sensed;
+  tick_.base_position = m.base_position;
   const Eigen::Matrix3d R = m.base_orientation.toRotationMatrix();
   // The measured joints' forward kinematics, once per leg for everything below.
   std::array<model::LegFrames, 4> frames;

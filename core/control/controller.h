@@ -36,6 +36,9 @@ struct Measurement {
 
 // What one tick decided, for plots, cost terms and tests.
 struct ControlTick {
+  // The measured base position this tick acted on: the measurement's, through the
+  // position filter when control.base_position_filter_s is on.
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();
   motion::MotionPlan plan;
   BodyWrench wrench;                                   // desired (virtual model)
   ForceDistributionResult forces;                      // of the support legs, in order

@@ -46,6 +46,7 @@ TraceRecorder::TraceRecorder() {
     add_xyz(c, w + "_base_vel", "mps");
     add_xyz(c, w + "_base_angvel", "radps");
   }
+  add_xyz(c, "acted_base_pos", "m");   // est_base_pos through the controller's position filter
   for (const char* leg : kLegs)
     for (const char* j : kJointNames) {
       const std::string n = std::string(leg) + "_" + j;
@@ -80,6 +81,7 @@ void TraceRecorder::record(const Simulation& sim) {
   add3(m.base_position); add3(rpy(m.base_orientation)); add3(m.base_linear_velocity); add3(m.base_angular_velocity);
   add3(s.base_pose.translation()); add3(rpy(s.base_orientation)); add3(s.base_linear_velocity);
   add3(s.base_angular_velocity);
+  add3(tick.base_position);
   const auto& act = sim.actuators().state();
   for (int i = 0; i < model::kNumJoints; ++i)
     v.insert(v.end(), {s.q[i], s.dq[i], act.desired[i], act.applied[i], act.applied[i] * s.dq[i]});

@@ -3,6 +3,7 @@
 // reports a bad path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -106,4 +107,42 @@ TEST(Trace, WritesAtomicallyAndNamesABadPath) {
     EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// acted_base_pos is what the controller acted on: the estimate itself with the position
+// filter off, and with it on the estimate without its tick-to-tick jitter.
+TEST(Trace, RecordsTheBasePositionTheControllerActedOn) {
+  const model::RobotModel robot = model::RobotModel::load_default();
+  rollout::Setup setup = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "walking_trot.json").setup();
+  setup.simulation.sensor = rollout::SensorNoise::robot_like();
+  setup.simulation.seed = 3;
+  // The mean absolute tick-to-tick change of the estimated and of the acted-on height.
+  auto jitter = [&](double tau, double* largest_gap) {
+    setup.control.base_position_filter_s = tau;
+    rollout::TraceRecorder trace;
+    rollout::RolloutOptions o{2.0, true, {}};
+    o.on_step = [&](const rollout::Simulation& s) { trace.record(s); };
+    rollout::run_rollout(robot, setup, o);
+    const auto& c = trace.columns();
+    const std::size_t n = c.size();
+    const auto est = std::find(c.begin(), c.end(), "est_base_pos_z_m") - c.begin();
+    const auto acted = std::find(c.begin(), c.end(), "acted_base_pos_z_m") - c.begin();
+    EXPECT_LT(static_cast<std::size_t>(acted), n);
+    const auto& v = trace.values();
+    double d_est = 0.0, d_acted = 0.0;
+    *largest_gap = 0.0;
+    for (std::size_t r = 1; r < trace.rows(); ++r) {
+      d_est += std::abs(v[r * n + est] - v[(r - 1) * n + est]);
+      d_acted += std::abs(v[r * n + acted] - v[(r - 1) * n + acted]);
+      *largest_gap = std::max(*largest_gap, std::abs(v[r * n + acted] - v[r * n + est]));
+    }
+    return std::make_pair(d_est, d_acted);
+  };
+  double gap_off = 0.0, gap_on = 0.0;
+  const auto [est_off, acted_off] = jitter(0.0, &gap_off);
+  EXPECT_EQ(gap_off, 0.0);
+  EXPECT_EQ(est_off, acted_off);
+  const auto [est_on, acted_on] = jitter(0.02, &gap_on);
+  EXPECT_GT(gap_on, 0.001);
+  EXPECT_LT(acted_on, 0.5 * est_on) << "the filter takes the jitter out";
 }
