@@ -13,16 +13,15 @@ build="${1:?usage: smoke.sh BUILD_DIR [SECONDS_PER_TARGET]}"
 seconds="${2:-25}"
 jobs="${PRONK_FUZZ_JOBS:-$(nproc)}"
 status=0
-declare -A pid_of=()
+running=0
 finish_one() {   # waits for any one running target; a failure sets status
-  local done_pid
-  wait -n -p done_pid || status=1
-  unset "pid_of[$done_pid]"
+  wait -n || status=1
+  running=$((running - 1))
 }
 for target in preset checkpoint history urdf robot gait; do
-  while [ "${#pid_of[@]}" -ge "$jobs" ]; do finish_one; done
+  [ "$running" -lt "$jobs" ] || finish_one
   "$here/run.sh" "$build" "$target" 0 "$seconds" "$build/fuzz-smoke" &
-  pid_of[$!]=$target
+  running=$((running + 1))
 done
-while [ "${#pid_of[@]}" -gt 0 ]; do finish_one; done
+while [ "$running" -gt 0 ]; do finish_one; done
 exit $status
