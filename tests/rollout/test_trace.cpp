@@ -116,8 +116,12 @@ TEST(Trace, RecordsTheBasePositionTheControllerActedOn) {
   rollout::Setup setup = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "walking_trot.json").setup();
   setup.simulation.sensor = rollout::SensorNoise::robot_like();
   setup.simulation.seed = 3;
-  // The mean absolute tick-to-tick change of the estimated and of the acted-on height.
-  auto jitter = [&](double tau, double* largest_gap) {
+  // The summed tick-to-tick change of the estimated and of the acted-on height, and the
+  // largest gap between the two.
+  struct Heights {
+    double est_change = 0.0, acted_change = 0.0, largest_gap = 0.0;
+  };
+  auto heights = [&](double tau) {
     setup.control.base_position_filter_s = tau;
     rollout::TraceRecorder trace;
     rollout::RolloutOptions o{2.0, true, {}};
@@ -129,20 +133,18 @@ TEST(Trace, RecordsTheBasePositionTheControllerActedOn) {
     const auto acted = std::find(c.begin(), c.end(), "acted_base_pos_z_m") - c.begin();
     EXPECT_LT(static_cast<std::size_t>(acted), n);
     const auto& v = trace.values();
-    double d_est = 0.0, d_acted = 0.0;
-    *largest_gap = 0.0;
+    Heights h;
     for (std::size_t r = 1; r < trace.rows(); ++r) {
-      d_est += std::abs(v[r * n + est] - v[(r - 1) * n + est]);
-      d_acted += std::abs(v[r * n + acted] - v[(r - 1) * n + acted]);
-      *largest_gap = std::max(*largest_gap, std::abs(v[r * n + acted] - v[r * n + est]));
+      h.est_change += std::abs(v[r * n + est] - v[(r - 1) * n + est]);
+      h.acted_change += std::abs(v[r * n + acted] - v[(r - 1) * n + acted]);
+      h.largest_gap = std::max(h.largest_gap, std::abs(v[r * n + acted] - v[r * n + est]));
     }
-    return std::make_pair(d_est, d_acted);
+    return h;
   };
-  double gap_off = 0.0, gap_on = 0.0;
-  const auto [est_off, acted_off] = jitter(0.0, &gap_off);
-  EXPECT_EQ(gap_off, 0.0);
-  EXPECT_EQ(est_off, acted_off);
-  const auto [est_on, acted_on] = jitter(0.02, &gap_on);
-  EXPECT_GT(gap_on, 0.001);
-  EXPECT_LT(acted_on, 0.5 * est_on) << "the filter takes the jitter out";
+  const Heights off = heights(0.0);
+  EXPECT_EQ(off.largest_gap, 0.0);
+  EXPECT_EQ(off.est_change, off.acted_change);
+  const Heights on = heights(0.02);
+  EXPECT_GT(on.largest_gap, 0.001);
+  EXPECT_LT(on.acted_change, 0.5 * on.est_change) << "the filter takes the jitter out";
 }
