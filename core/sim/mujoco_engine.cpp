@@ -6,6 +6,7 @@
 // state over.
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -93,6 +94,18 @@ std::string contact_pairs(int robot_geoms, const std::vector<double>& world_fric
   return out + "</contact>\n";
 }
 
+// MuJoCo sizes its buffers by the most contacts (nconmax) and constraint rows (njmax)
+// a step may have, its stack with the square of the rows, and zeroes them at every
+// reset: at a fixed 500 rows that took 2 % of a 20 s roll-out. No listed pair makes more
+// than 8 contacts (box on box; a sphere makes 1, a box on the plane 4), and a robot geom
+// touches at most two world geoms at once (the ground and a box, or two boxes); an
+// elliptic contact is 3 rows, a joint limit 1. A step that still runs out throws
+// (MujocoEngine::step), it does not drop contacts.
+std::string buffer_sizes(int robot_geoms, std::size_t world_geoms) {
+  const int contacts = 8 * robot_geoms * static_cast<int>(std::min<std::size_t>(world_geoms, 2));
+  return "<size nconmax=\"" + std::to_string(contacts) + "\" njmax=\"" + std::to_string(3 * contacts + kNumJoints) + "\"/>\n";
+}
+
 std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::vector<TerrainBox>& terrain) {
   std::ostringstream x;
   x << "<mujoco model=\"pronk\">\n"
@@ -101,8 +114,10 @@ std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::
     // loaded foot creep at the default (impratio 1), where Bullet's (and the ground's)
     // static friction holds it; MuJoCo Menagerie's legged robots use the same.
     << "<option timestep=\"" << num(s.time_step_s) << "\" gravity=\"" << vec(s.gravity)
-    << "\" cone=\"elliptic\" impratio=\"100\" collision=\"predefined\"/>\n"
-    << "<size njmax=\"500\" nconmax=\"200\"/>\n"
+    << "\" cone=\"elliptic\" impratio=\"100\" collision=\"predefined\">\n"
+    // The model has no springs, dampers or fluid: the passive forces are zeros, and
+    // computing them took 0.5 % of a closed-loop roll-out.
+    << "<flag passive=\"disable\"/>\n</option>\n"
     << "<worldbody>\n"
     << world_geom("w0", "plane", "0 0 1", Vec3(0, 0, s.ground_height_m), 0.0) << "\n";
   std::vector<double> world_friction{s.ground_friction};
@@ -136,7 +151,8 @@ std::string mjcf(const model::RobotModel& m, const WorldSettings& s, const std::
     }
     x << "</body>\n</body>\n</body>\n";
   }
-  x << "</body>\n</worldbody>\n" << contact_pairs(robot_geoms, world_friction) << "</mujoco>\n";
+  x << "</body>\n</worldbody>\n" << contact_pairs(robot_geoms, world_friction) << buffer_sizes(robot_geoms, world_friction.size())
+    << "</mujoco>\n";
   return x.str();
 }
 
@@ -194,7 +210,6 @@ class MujocoEngine final : public Engine {
     diverged_ = false;
     mj_forward(m_, d_);
     kinematics_stale_ = false;
-    bad_acc_ = d_->warning[mjWARN_BADQACC].number;
   }
 
   void step(const JointVector& tau, const Vec3& push) override {
@@ -203,10 +218,19 @@ class MujocoEngine final : public Engine {
     mju_zero(d_->xfrc_applied, 6 * m_->nbody);
     // xfrc_applied acts at the body's CoM, as Bullet's addBaseForce does.
     for (int k = 0; k < 3; ++k) d_->xfrc_applied[6 * base_ + k] = push[k];
-    mj_step(m_, d_);
-    // MuJoCo answers an unstable step by resetting the simulation with a warning: for
-    // pronk that is a diverged roll-out, not a robot back at its start.
-    if (d_->warning[mjWARN_BADQACC].number != bad_acc_) diverged_ = true;
+    // mj_step, written out: its checks of qpos, qvel and qacc call a library function per
+    // number, 1 % of a closed-loop roll-out; these do the same inline. MuJoCo answers a
+    // bad value by resetting the simulation; for pronk that is a diverged roll-out, not a
+    // robot back at its start.
+    if (any_bad(d_->qpos, m_->nq) || any_bad(d_->qvel, m_->nv)) diverge();
+    mj_forward(m_, d_);
+    if (any_bad(d_->qacc, m_->nv)) {
+      diverge();
+      mj_forward(m_, d_);
+    }
+    if (d_->warning[mjWARN_CONTACTFULL].number > 0 || d_->warning[mjWARN_CNSTRFULL].number > 0)
+      throw std::logic_error("MuJoCo ran out of contact buffer (buffer_sizes is too small for this terrain)");
+    mj_Euler(m_, d_);
     // The contacts read below are those of the step just taken. The link frames (xpos,
     // xmat) still describe the state before it; only link_frame() needs them, so they
     // are brought up to date there, not here: that costs 11 % of a closed-loop roll-out.
@@ -256,7 +280,6 @@ class MujocoEngine final : public Engine {
     d_->time = time;
     mj_forward(m_, d_);
     kinematics_stale_ = false;
-    bad_acc_ = d_->warning[mjWARN_BADQACC].number;
   }
 
   Eigen::Isometry3d link_frame(int link) const override {
@@ -290,6 +313,16 @@ class MujocoEngine final : public Engine {
       if (m_->jnt_bodyid[id] != base_ + 1 + j) throw std::logic_error("MuJoCo reordered pronk's bodies");
     }
   }
+  // As mju_isBad: NaN or beyond mjMAXVAL.
+  static bool any_bad(const mjtNum* x, int n) {
+    for (int i = 0; i < n; ++i)
+      if (!(std::abs(x[i]) <= mjMAXVAL)) return true;
+    return false;
+  }
+  void diverge() {
+    mj_resetData(m_, d_);
+    diverged_ = true;
+  }
   void release() {
     if (d_) mj_deleteData(d_);
     if (m_) mj_deleteModel(m_);
@@ -305,7 +338,6 @@ class MujocoEngine final : public Engine {
   int base_ = 1;
   std::array<int, kNumJoints> qpos_{}, dof_{};
   bool diverged_ = false;
-  int bad_acc_ = 0;
   mutable bool kinematics_stale_ = false;   // xpos/xmat lag qpos after step()
 };
 

@@ -181,3 +181,27 @@ TEST_F(Engines, MujocoRunsAreBitIdenticalAndATerrainBoxKeepsTheState) {
   EXPECT_LT((a.state().q - before.q).norm(), 1e-12);
   EXPECT_DOUBLE_EQ(a.time(), before.time_s);
 }
+
+// A step MuJoCo cannot take (a speed beyond its bound of 1e10) is a diverged roll-out:
+// the base reads as NaN from then on, so the fall check ends the roll-out, where MuJoCo
+// alone would put the robot back at its start and carry on.
+TEST_F(Engines, AnUnstableMujocoStepReadsAsADivergedBaseNotAReset) {
+  World w(starleth(), in(EngineKind::MuJoCo));
+  const JointVector q = ts::standing_pose(starleth(), 0.44);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation().z() = 0.5;
+  w.reset(pose, q);
+  w.step();
+  ASSERT_TRUE(w.state().base_pose.translation().allFinite());
+  JointVector dq = JointVector::Zero();
+  dq[2] = 1e11;
+  w.reset(pose, q, dq);
+  w.step();
+  EXPECT_TRUE(std::isnan(w.state().base_pose.translation().z()));
+  w.step();
+  EXPECT_TRUE(std::isnan(w.state().base_pose.translation().z()));
+  // A reset is a new start.
+  w.reset(pose, q);
+  w.step();
+  EXPECT_TRUE(w.state().base_pose.translation().allFinite());
+}
