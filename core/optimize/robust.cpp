@@ -41,7 +41,12 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
       // (a push on ice with a payload over a step) is a harder robot than the real one,
       // and left CMA-ES nothing that survived to learn from.
       enum Kind { Push, Step, Plank, Friction, Payload, kKinds };
-      const int kind = std::min(static_cast<int>(u_kind * kKinds), kKinds - 1);
+      int kind = std::min(static_cast<int>(u_kind * kKinds), kKinds - 1);
+      // More steps without a new draw: the fraction of u_kind * kKinds is uniform and
+      // independent of the kind, so turning a share of the other kinds into steps keeps
+      // the sequence, and the default (one in five) draws exactly as before.
+      const double to_step = (s.step_share - 1.0 / kKinds) / (1.0 - 1.0 / kKinds);
+      if (kind != Step && u_kind * kKinds - kind < to_step) kind = Step;
       const double nominal_friction = setup.simulation.ground_friction;
       switch (kind) {
         case Push: {
@@ -55,8 +60,9 @@ std::vector<rollout::Scenario> sample_scenarios(const ScenarioSampling& s, const
         }
         case Step:
           if (u_step >= s.step_probability) break;
-          sc.terrain = u_up < 0.5 ? rollout::TerrainKind::StepUp : rollout::TerrainKind::StepDown;
-          sc.terrain_height_m = disturbance_scale * s.step_height_m * (0.5 + 0.5 * u_h);
+          sc.terrain = u_up < s.step_up_share ? rollout::TerrainKind::StepUp : rollout::TerrainKind::StepDown;
+          sc.terrain_height_m =
+              disturbance_scale * s.step_height_m * (s.step_height_min_share + (1 - s.step_height_min_share) * u_h);
           break;
         case Plank:
           if (u_plank >= s.plank_probability) break;

@@ -36,8 +36,8 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   // can meet.
   double nominal_noise_free = 0;
   // Each randomized roll-out draws one kind of disturbance (push, step, plank, friction,
-  // payload) with equal chances; the probabilities below then say how often that kind
-  // really happens (else the roll-out is noise only).
+  // payload), with equal chances unless step_share says otherwise; the probabilities below
+  // then say how often that kind really happens (else the roll-out is noise only).
   double push_probability = 0.9;    // of a push when the kind is a push
   double push_force_n = 70.0;       // magnitude drawn in [0.5, 1] of this, direction uniform
   double push_duration_s = 0.2;
@@ -45,7 +45,15 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
   double friction_max = 0.9;
   double payload_max_kg = 3.0;      // drawn in [0, max], placed anywhere on the trunk
   double step_probability = 0.9;    // of an unperceived step (up or down) across the path
-  double step_height_m = 0.05;      // drawn in [0.5, 1] of this
+  double step_height_m = 0.05;      // drawn in [step_height_min_share, 1] of this
+  // Where the steps are the hard part: the share of disturbed roll-outs that draw a step
+  // (the other four kinds share the rest equally; 0.2 is one kind in five, as the others),
+  // how many of those steps go up, and the least height drawn, as a share of step_height_m.
+  // At the defaults a candidate meets about one step up in ten roll-outs, mostly lower
+  // than the stress suite's 5 cm (docs/results.md, session 18).
+  double step_share = 0.2;
+  double step_up_share = 0.5;
+  double step_height_min_share = 0.5;
   double plank_probability = 0.9;   // of a slippery plank (friction 0.2, 1 cm) across the path
   double worst_weight = 0.5;
   double nominal_speed_fraction = 0;  // of the command speed the first roll-out must reach (0: no check)
@@ -89,6 +97,9 @@ struct ScenarioSampling : param::Visitable<ScenarioSampling> {
     f(std::string_view("payload_max_kg"), s.payload_max_kg, param::with_typical(closed(0.0, 30.0), 0.0, 5.0));
     f(std::string_view("step_probability"), s.step_probability, closed(0.0, 1.0));
     f(std::string_view("step_height_m"), s.step_height_m, param::with_typical(closed(0.0, 0.2), 0.0, 0.08));
+    f(std::string_view("step_share"), s.step_share, closed(0.2, 1.0));
+    f(std::string_view("step_up_share"), s.step_up_share, closed(0.0, 1.0));
+    f(std::string_view("step_height_min_share"), s.step_height_min_share, closed(0.0, 1.0));
     f(std::string_view("plank_probability"), s.plank_probability, closed(0.0, 1.0));
     f(std::string_view("worst_weight"), s.worst_weight, closed(0.0, 1.0));
     f(std::string_view("nominal_speed_fraction"), s.nominal_speed_fraction, closed(0.0, 1.0));

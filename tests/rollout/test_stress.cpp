@@ -213,6 +213,55 @@ TEST(RobustSampling, ObstaclePlaceIsDrawnInItsRangeWhenAsked) {
   for (int k = 0; k < 6; ++k) EXPECT_EQ(again[k].place.path_share, drawn[k].place.path_share);
 }
 
+// More and higher steps up when asked: over many draws the shares come out as set, the
+// heights stay in their range, and the roll-outs that stay another kind are the very
+// ones drawn without the options (the sequence is kept).
+TEST(RobustSampling, StepShareUpShareAndLeastHeightShapeTheSteps) {
+  optimize::ScenarioSampling s;
+  s.rollouts = 11;
+  s.step_probability = 1.0;
+  auto count = [&](const optimize::ScenarioSampling& o, int* up, int* down, double* lowest) {
+    *up = *down = 0;
+    *lowest = 1;
+    for (int g = 0; g < 200; ++g)
+      for (const auto& sc : optimize::sample_scenarios(o, walking_trot(), 3, g, 1.0, 1.0)) {
+        if (sc.terrain == rollout::TerrainKind::StepUp) ++*up;
+        if (sc.terrain == rollout::TerrainKind::StepDown) ++*down;
+        if (sc.terrain == rollout::TerrainKind::StepUp || sc.terrain == rollout::TerrainKind::StepDown)
+          *lowest = std::min(*lowest, sc.terrain_height_m);
+      }
+  };
+  int up = 0, down = 0;
+  double lowest = 0;
+  count(s, &up, &down, &lowest);   // 2000 disturbed roll-outs, one in five a step
+  EXPECT_NEAR(up + down, 400, 60);
+  EXPECT_NEAR(up, down, 70);
+  EXPECT_LT(lowest, 0.027);
+  optimize::ScenarioSampling more = s;
+  more.step_share = 0.6;
+  more.step_up_share = 0.9;
+  more.step_height_min_share = 0.9;
+  count(more, &up, &down, &lowest);
+  EXPECT_NEAR(up + down, 1200, 90);
+  EXPECT_NEAR(up, 0.9 * (up + down), 50);
+  EXPECT_GE(lowest, 0.9 * 0.05);
+  for (int g = 0; g < 20; ++g) {
+    const auto a = optimize::sample_scenarios(s, walking_trot(), 3, g, 1.0, 1.0);
+    const auto b = optimize::sample_scenarios(more, walking_trot(), 3, g, 1.0, 1.0);
+    for (int k = 0; k < 11; ++k) {
+      EXPECT_EQ(a[k].noise_seed, b[k].noise_seed);
+      const bool a_step = a[k].terrain == rollout::TerrainKind::StepUp || a[k].terrain == rollout::TerrainKind::StepDown;
+      const bool b_step = b[k].terrain == rollout::TerrainKind::StepUp || b[k].terrain == rollout::TerrainKind::StepDown;
+      EXPECT_TRUE(b_step || !a_step) << "a step stays a step";
+      if (!b_step) {
+        EXPECT_EQ(a[k].pushes.size(), b[k].pushes.size());
+        EXPECT_EQ(a[k].payload_kg, b[k].payload_kg);
+        EXPECT_EQ(a[k].terrain, b[k].terrain);
+      }
+    }
+  }
+}
+
 // The feasibility term: a gait that shuffles, walks backwards, crouches or loses its flight
 // pays per m/s, metre and flight share short, a gait that runs as commanded pays nothing.
 TEST(RobustSampling, FeasibilityPenalisesShufflingAndCrouchingOnly) {
