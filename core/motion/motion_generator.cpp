@@ -49,7 +49,13 @@ MotionGenerator::MotionGenerator(const gait::ApsParams& gait, const MotionParams
     : clock_(gait), params_(motion), geometry_(geometry) {
   throw_if_invalid(motion);
   hip_heights_ = HipHeights(params_);
+  set_swing_heights();
+}
+
+void MotionGenerator::set_swing_heights() {
   swing_height_ = SwingHeightCurve(params_.swing_apex_m, params_.swing_apex_phase);
+  swing_height_hind_ = SwingHeightCurve(params_.swing_apex_hind_scale * params_.swing_apex_m,
+                                        std::clamp(params_.swing_apex_phase + params_.swing_apex_phase_hind_shift, 0.1, 0.9));
 }
 
 void MotionGenerator::reset() { started_ = false; }
@@ -68,7 +74,7 @@ void MotionGenerator::set_motion(const MotionParams& motion) {
 void MotionGenerator::apply_motion(const MotionParams& motion) {
   params_ = motion;
   hip_heights_ = HipHeights(params_);
-  swing_height_ = SwingHeightCurve(params_.swing_apex_m, params_.swing_apex_phase);
+  set_swing_heights();
 }
 
 void MotionGenerator::begin_transition(const gait::ApsParams& gait, const MotionParams& motion, double strides,
@@ -261,7 +267,7 @@ void MotionGenerator::plan_leg(int leg, const MeasuredState& s, const Command& c
   sw.heading_rad = measured_heading;
   sw.phase = remaining > 0.0 ? (ls.phase - m.swing_start_phase) / remaining : 1.0;
   sw.phase_rate = remaining > 0.0 ? 1.0 / (ls.swing_duration_s * remaining) : 0.0;
-  FootPoint foot = swing_foot(sw, params_, swing_height_);
+  FootPoint foot = swing_foot(sw, params_, gait::is_fore(leg) ? swing_height_ : swing_height_hind_);
   legs_[leg].planned_clearance_m = foot.position.z() - m.liftoff.z();
   if (m.stumble_phase >= 0.0) {
     // The reflex lift rises within kStumbleRise of the swing and goes as the swing ends,

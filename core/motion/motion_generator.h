@@ -82,13 +82,16 @@ class MotionGenerator {
   void follow_transition();
   // set_motion without ending a transition.
   void apply_motion(const MotionParams& motion);
+  // The fore and hind pairs' swing height curves from params_.
+  void set_swing_heights();
 
   gait::GaitClock clock_;
   MotionParams params_;
   gait::TransitionFollower<MotionParams> follower_;
   LegGeometry geometry_;
   HipHeights hip_heights_;
-  SwingHeightCurve swing_height_;
+  SwingHeightCurve swing_height_;        // the fore feet's
+  SwingHeightCurve swing_height_hind_;
   std::array<LegMemory, gait::kNumLegs> legs_{};
   double heading_ = 0.0;
   Eigen::Vector2d speed_error_integral_ = Eigen::Vector2d::Zero();   // placement_integral_gain's state

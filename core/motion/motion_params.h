@@ -27,6 +27,13 @@ struct MotionParams : param::Visitable<MotionParams> {
   // lateral moves from 30 % to 80 %.
   double swing_apex_m = 0.09;
   double swing_apex_phase = 0.5;
+  // The hind feet's swing: apex swing_apex_hind_scale x swing_apex_m, at
+  // swing_apex_phase + swing_apex_phase_hind_shift (kept in [0.1, 0.9]). The fore feet
+  // meet an unseen riser first and climb it best with a late, high apex; in the hind
+  // legs the same swing drove the knees past 10 rad/s at 1 m/s (docs/results.md,
+  // session 18). The defaults give the hind feet the fore feet's swing.
+  double swing_apex_hind_scale = 1.0;
+  double swing_apex_phase_hind_shift = 0.0;
   double swing_fore_aft_end = 0.6;
   double swing_lateral_start = 0.3;
   double swing_lateral_end = 0.8;
@@ -100,6 +107,9 @@ struct MotionParams : param::Visitable<MotionParams> {
     indexed(f, "hip_height_hind_knots", s.hip_height_hind_knots, knot);
     f(std::string_view("swing_apex_m"), s.swing_apex_m, param::with_typical(param::closed(0.0, 0.3), 0.02, 0.15));
     f(std::string_view("swing_apex_phase"), s.swing_apex_phase, param::with_typical(param::closed(0.1, 0.9), 0.3, 0.7));
+    f(std::string_view("swing_apex_hind_scale"), s.swing_apex_hind_scale, param::with_typical(param::closed(0.0, 3.0), 0.5, 1.5));
+    f(std::string_view("swing_apex_phase_hind_shift"), s.swing_apex_phase_hind_shift,
+      param::with_typical(param::closed(-0.8, 0.8), -0.2, 0.2));
     f(std::string_view("swing_fore_aft_end"), s.swing_fore_aft_end, param::with_typical(param::open_closed(0.0, 1.0), 0.3, 1.0));
     f(std::string_view("swing_lateral_start"), s.swing_lateral_start, param::with_typical(param::closed_open(0.0, 1.0), 0.0, 0.6));
     f(std::string_view("stumble_lift_m"), s.stumble_lift_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.1));

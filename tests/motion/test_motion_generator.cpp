@@ -182,6 +182,49 @@ TEST(MotionGenerator, TrotPlanKeepsPaceWithTheBody) {
   RecordProperty("max_com_error_m", std::to_string(max_com_error));
 }
 
+// The hind feet can swing their own way: a lower apex, at another phase of the swing;
+// the fore feet keep theirs.
+TEST(MotionGenerator, TheHindFeetSwingToTheirOwnApexAtTheirOwnPhase) {
+  const double dt = 0.0025, v_cmd = 0.3;
+  MotionParams params;
+  params.swing_apex_m = 0.08;
+  params.swing_apex_phase = 0.6;
+  params.swing_apex_hind_scale = 0.5;
+  params.swing_apex_phase_hind_shift = -0.25;
+  MotionGenerator mg(pattern("trot"), params, geometry());
+  MeasuredState s = standing();
+  MotionPlan prev = mg.update(0.0, s, {v_cmd, 0.0, 0.0});
+  std::array<double, 4> apex{}, apex_phase{};
+  std::array<std::vector<double>, 4> apexes, phases;
+  for (int k = 1; k <= 2000; ++k) {   // 5 s
+    s = move_with(prev, s, dt);
+    const MotionPlan plan = mg.update(dt, s, {v_cmd, 0.0, 0.0});
+    for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+      const auto& lp = plan.legs[leg];
+      if (lp.state == LegState::Swing) {
+        const double lift = lp.foot_position.z() - lp.liftoff_position.z();
+        if (lift > apex[leg]) {
+          apex[leg] = lift;
+          apex_phase[leg] = lp.phase;
+        }
+      } else if (prev.legs[leg].state == LegState::Swing) {
+        apexes[leg].push_back(apex[leg]);
+        phases[leg].push_back(apex_phase[leg]);
+        apex[leg] = 0.0;
+      }
+    }
+    prev = plan;
+  }
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) {
+    ASSERT_GT(apexes[leg].size(), 5u) << leg;
+    const bool fore = gait::is_fore(leg);
+    for (std::size_t i = 1; i < apexes[leg].size(); ++i) {   // the first swing may start mid-way
+      EXPECT_NEAR(apexes[leg][i], fore ? 0.08 : 0.04, 1e-3) << leg;
+      EXPECT_NEAR(phases[leg][i], fore ? 0.6 : 0.35, 0.02) << leg;
+    }
+  }
+}
+
 TEST(MotionGenerator, CopiesContinueIdentically) {
   const double dt = 0.0025;
   MotionGenerator a(pattern("bound"), MotionParams{}, geometry());
