@@ -14,11 +14,10 @@ namespace {
 
 // The stumble reflex (MotionParams::stumble_lift_m) starts on a swing contact while the
 // plan has the foot this high above its lift-off, between these swing phases (earlier
-// the foot is still leaving the ground, later a contact is an early touch-down), and
-// lifts over this share of the swing.
+// the foot is still leaving the ground; after MotionParams::stumble_phase_max a contact
+// is an early touch-down), and lifts over this share of the swing.
 constexpr double kStumbleClearanceM = 0.02;
 constexpr double kStumblePhaseMin = 0.25;   // before: the foot is still leaving the ground
-constexpr double kStumblePhaseMax = 0.6;   // contact's early_touchdown_phase
 constexpr double kStumbleRise = 0.2;
 constexpr double kStumbleRetractM = 0.03;
 // stumble_lag_m's trigger wants the lag on this many ticks in a row: a foot against a
@@ -143,7 +142,7 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
       m.release_phase = -1.0;
       m.planned_clearance_m = 0.0;
     } else if (ls.state == gait::LegState::Swing && (s.foot_contact[leg] || m.held_back_ticks >= kStumbleHeldBackTicks) && m.stumble_phase < 0.0 &&
-               m.planned_clearance_m > kStumbleClearanceM && ls.phase > kStumblePhaseMin && ls.phase < kStumblePhaseMax &&
+               m.planned_clearance_m > kStumbleClearanceM && ls.phase > kStumblePhaseMin && ls.phase < params_.stumble_phase_max &&
                params_.stumble_lift_m > 0.0) {
       // A contact where the plan had the foot in the air, or a foot that cannot follow its
       // plan: the foot ran into something.

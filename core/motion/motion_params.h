@@ -60,6 +60,11 @@ struct MotionParams : param::Visitable<MotionParams> {
   // the way up already clears the riser it is stepping back from.
   double stumble_release = 0.0;
   double stumble_resume = 0.2;
+  // The last swing phase at which a contact starts the reflex; later it is an early
+  // touch-down. It goes with control.contact.early_touchdown_phase (0.6 both): a swing
+  // whose apex comes late meets a riser's edge on its way down, and taken for a
+  // touch-down there the foot stands on the edge and slides off it.
+  double stumble_phase_max = 0.6;
 
   // Inverted-pendulum foot placement: feedback k_fb (v_ref - v_des) sqrt(h / g),
   // feed-forward gain * v_des T_stance / 2, both clamped to +-step_limit fore-aft and
@@ -116,6 +121,7 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("stumble_lag_m"), s.stumble_lag_m, param::with_typical(param::closed(0.0, 0.3), 0.0, 0.1));
     f(std::string_view("stumble_release"), s.stumble_release, param::with_typical(param::closed(0.0, 1.0), 0.0, 0.6));
     f(std::string_view("stumble_resume"), s.stumble_resume, param::with_typical(param::closed(0.02, 0.5), 0.05, 0.3));
+    f(std::string_view("stumble_phase_max"), s.stumble_phase_max, param::with_typical(param::closed(0.25, 1.0), 0.5, 0.9));
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
     f(std::string_view("placement_integral_gain"), s.placement_integral_gain, param::with_typical(param::closed(0.0, 10.0), 0.0, 3.0));

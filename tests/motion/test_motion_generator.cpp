@@ -490,6 +490,31 @@ TEST(StumbleReflex, AContactWhileTheFootIsStillLeavingTheGroundIsNoStumble) {
     EXPECT_NEAR((reflex[i].foot - plain[i].foot).norm(), 0.0, 1e-12) << "phase " << plain[i].phase;
 }
 
+// stumble_phase_max: a contact late in the swing (phase 0.7, the foot on its way down)
+// is an early touch-down at the default 0.6, the plan unchanged; with the window open to
+// 0.8 it starts the reflex, which lifts the foot.
+TEST(StumbleReflex, ALateContactStartsTheReflexOnlyWithinItsPhaseWindow) {
+  MotionParams p;
+  p.stumble_lift_m = 0.06;
+  p.swing_apex_phase = 0.45;   // so that the plan still has the foot 2 cm up at 0.7
+  MotionParams plain_params = p;
+  plain_params.stumble_lift_m = 0.0;
+  const auto plain = swing_after_contact(plain_params, 0.7);
+  const auto closed = swing_after_contact(p, 0.7);
+  p.stumble_phase_max = 0.8;
+  const auto open = swing_after_contact(p, 0.7);
+  ASSERT_GT(plain.size(), 5u);
+  ASSERT_EQ(plain.size(), closed.size());
+  ASSERT_EQ(plain.size(), open.size());
+  double closed_above = 0.0, open_above = 0.0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    closed_above = std::max(closed_above, std::abs(closed[i].foot.z() - plain[i].foot.z()));
+    open_above = std::max(open_above, open[i].foot.z() - plain[i].foot.z());
+  }
+  EXPECT_LT(closed_above, 1e-12);
+  EXPECT_GT(open_above, 0.02);
+}
+
 // stumble_release: the held foot swings on once it has risen that share of the lift above
 // where it met something, before the lift is complete; stumble_resume: how much of the
 // swing it takes to get back onto its path. Either way it lands as planned.
