@@ -79,28 +79,30 @@ TEST(CliEval, TheA1TrotAndBoundRun20SecondsWithoutAFallWithinItsLimits) {
   }
 }
 
-// Turning (issue 12 item 1): the shipped trots turn in place at a commanded 0.5 rad/s and,
-// at 0.5 m/s with it, follow a circle of about 1 m radius. The report's steady yaw rate,
-// its command and the circle's radius.
-// The fast trot (issue 12 item 1, simulation only at its command): 1.0 m/s or more once
-// the ramp is over, tracking its command within 15 %, in both engines; its report says
-// simulation only and names the joint speed limit it exceeds.
-TEST(CliEval, TheFastTrotRunsAMetrePerSecond) {
+// The fast trot (issue 12 item 1): 1.0 m/s or more once the ramp is over, tracking its
+// command within 10 %, in both engines, within the robot's limits (20 Nm, 10 rad/s,
+// 180 W): its report names no limit and does not say simulation only.
+TEST(CliEval, TheFastTrotRunsAMetrePerSecondWithinTheLimits) {
   for (const char* engine : {"bullet", "mujoco"}) {
     const auto r = run_pronk(std::string("eval --json --engine ") + engine + " --preset " + preset("fast_trot"));
     if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_FALSE(j["fell"].get<bool>()) << engine;
-    EXPECT_GE(j["steady_speed_mps"].get<double>(), 1.0) << engine;
-    EXPECT_NEAR(j["steady_speed_mps"].get<double>(), j["steady_command_mps"].get<double>(), 0.15) << engine;
-    EXPECT_TRUE(j["simulation_only"].get<bool>());
+    const double v = j["steady_speed_mps"].get<double>(), command = j["steady_command_mps"].get<double>();
+    EXPECT_GE(v, 1.0) << engine;
+    EXPECT_NEAR(v, command, 0.1 * command) << engine;
+    EXPECT_FALSE(j["simulation_only"].get<bool>());
     EXPECT_EQ(j["gait_classes_seen"], nlohmann::json::parse(R"(["trot"])")) << engine;
-    ASSERT_EQ(j["limits_exceeded"].size(), 1u) << j["limits_exceeded"];
-    EXPECT_NE(j["limits_exceeded"][0].get<std::string>().find("joint speed"), std::string::npos);
+    EXPECT_TRUE(j["limits_exceeded"].empty()) << engine << " " << j["limits_exceeded"];
+    EXPECT_LE(j["peak_joint_speed_radps"].get<double>(), 10.0) << engine;
+    EXPECT_LE(j["peak_power_w"].get<double>(), 180.0) << engine;
   }
 }
 
+// Turning (issue 12 item 1): the shipped trots turn in place at a commanded 0.5 rad/s and,
+// at 0.5 m/s with it, follow a circle of about 1 m radius. The report's steady yaw rate,
+// its command and the circle's radius.
 TEST(CliEval, TheTrotsTurnInPlaceAndOnACircle) {
   const auto dir = std::filesystem::temp_directory_path() / ("pronk_eval_turn_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
