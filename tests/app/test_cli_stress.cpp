@@ -111,6 +111,34 @@ TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
 INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
                          ::testing::Values("walking_trot", "trot", "static_walk", "pronk", "flying_trot"));
 
+// The same for the unseen 5 cm step up (issue 12 item 1): the fast trot climbs it at
+// 1 m/s wherever its feet meet the riser, in both engines (docs/results.md, session 19).
+class StepUpAtManyPlacements : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(StepUpAtManyPlacements, ClimbsItAlmostEverywhere) {
+  const auto [name, engine] = GetParam();
+  int survived = 0;
+  std::string fell;
+  for (double seconds = 8.0; seconds < 12.9; seconds += 0.5) {
+    const auto r = run_pronk(std::string("stress --json --threads 1 --only step_up_5cm --engine ") + engine +
+                             " --seconds " + std::to_string(seconds) + " --preset " + preset(name));
+    if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto s = nlohmann::json::parse(r.out)["scenarios"][0];
+    if (s["survived"].get<bool>())
+      ++survived;
+    else
+      fell += " " + std::to_string(seconds) + " s (" + s["fall_reason"].get<std::string>() + ")";
+  }
+  EXPECT_GE(survived, 9) << name << " in " << engine << " fell at" << fell;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, StepUpAtManyPlacements,
+                         ::testing::Combine(::testing::Values("fast_trot"), ::testing::Values("bullet", "mujoco")),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                         });
+
 TEST(CliStress, EachRobotIsDisturbedAtItsOwnSize) {
   // The A1 (12.5 kg, 0.36 m legs): 30 N pushes, 4 cm steps, a 1.5 kg payload.
   auto r = run_pronk(std::string("stress --json --seconds 2 --robot ") + PRONK_SOURCE_DIR + "/assets/a1 --preset " +
