@@ -87,25 +87,40 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                            return name;
                          });
 
+// One obstacle scenario at ten placements (the obstacle moves with --seconds,
+// docs/results.md): how many survived, and where and why the others fell. `engine` empty:
+// the preset's own. A run that fails leaves its stderr in `error`.
+struct Placements {
+  int survived = 0;
+  std::string fell, error;
+};
+
+Placements at_ten_placements(const std::string& scenario, const std::string& name, const std::string& engine = "") {
+  Placements p;
+  for (double seconds = 8.0; seconds < 12.9; seconds += 0.5) {
+    const auto r = run_pronk("stress --json --threads 1 --only " + scenario + (engine.empty() ? "" : " --engine " + engine) +
+                             " --seconds " + std::to_string(seconds) + " --preset " + preset(name.c_str()));
+    if (r.status != 0) {
+      p.error = r.err;
+      return p;
+    }
+    const auto s = nlohmann::json::parse(r.out)["scenarios"][0];
+    if (s["survived"].get<bool>())
+      ++p.survived;
+    else
+      p.fell += " " + std::to_string(seconds) + " s (" + s["fall_reason"].get<std::string>() + ")";
+  }
+  return p;
+}
+
 // The suite's plank sits at one place; a gait that survives it only there is lucky, not
-// robust. Ten placements (the plank moves with --seconds, docs/results.md): the gaits
-// that pass the suite must cross it at nine or more.
+// robust. The gaits that pass the suite must cross it at nine or more of ten placements.
 class PlankAtManyPlacements : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
-  int survived = 0;
-  std::string fell;
-  for (double seconds = 8.0; seconds < 12.9; seconds += 0.5) {
-    const auto r = run_pronk("stress --json --threads 1 --only slippery_plank --seconds " + std::to_string(seconds) +
-                             " --preset " + preset(GetParam()));
-    ASSERT_EQ(r.status, 0) << r.err;
-    const auto s = nlohmann::json::parse(r.out)["scenarios"][0];
-    if (s["survived"].get<bool>())
-      ++survived;
-    else
-      fell += " " + std::to_string(seconds) + " s (" + s["fall_reason"].get<std::string>() + ")";
-  }
-  EXPECT_GE(survived, 9) << GetParam() << " fell at" << fell;
+  const Placements p = at_ten_placements("slippery_plank", GetParam());
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_GE(p.survived, 9) << GetParam() << " fell at" << p.fell;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
@@ -117,20 +132,10 @@ class StepUpAtManyPlacements : public ::testing::TestWithParam<std::tuple<const 
 
 TEST_P(StepUpAtManyPlacements, ClimbsItAlmostEverywhere) {
   const auto [name, engine] = GetParam();
-  int survived = 0;
-  std::string fell;
-  for (double seconds = 8.0; seconds < 12.9; seconds += 0.5) {
-    const auto r = run_pronk(std::string("stress --json --threads 1 --only step_up_5cm --engine ") + engine +
-                             " --seconds " + std::to_string(seconds) + " --preset " + preset(name));
-    if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
-    ASSERT_EQ(r.status, 0) << r.err;
-    const auto s = nlohmann::json::parse(r.out)["scenarios"][0];
-    if (s["survived"].get<bool>())
-      ++survived;
-    else
-      fell += " " + std::to_string(seconds) + " s (" + s["fall_reason"].get<std::string>() + ")";
-  }
-  EXPECT_GE(survived, 9) << name << " in " << engine << " fell at" << fell;
+  const Placements p = at_ten_placements("step_up_5cm", name, engine);
+  if (p.error.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << p.error;
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_GE(p.survived, 9) << name << " in " << engine << " fell at" << p.fell;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StepUpAtManyPlacements,
