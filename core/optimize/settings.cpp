@@ -33,6 +33,7 @@ std::vector<param::FieldError> OptimizationSettings::validate() const {
     bad("optimization.advance_success_fraction", "expected a value in [0, 1]");
   param::check_ranges(weights, "optimization.weights.", e);
   param::check_ranges(targets, "optimization.targets.", e);
+  param::check_ranges(scenarios, "optimization.scenarios.", e);
   for (std::size_t i = 0; i < curriculum.size(); ++i) {
     const auto& s = curriculum[i];
     const std::string path = "optimization.curriculum[" + std::to_string(i) + "]";

@@ -239,6 +239,11 @@ TEST(Preset, OptimizationSectionRoundTripsAndIsChecked) {
             std::vector<std::string>{"optimization.scenarios.obstacle_share_min: 0.6, expected at most obstacle_share_max (0.2)"});
   EXPECT_EQ(errors_of(with_gait(R"("optimization": {"scenarios": {"obstacle_share_min": 0.3}})")),
             std::vector<std::string>{"optimization.scenarios.obstacle_share_min: 0.3, expected at most obstacle_share_max (0)"});
+  // Every drawn share and probability within its range.
+  EXPECT_EQ(errors_of(with_gait(R"("optimization": {"scenarios": {"step_share": 0.1}})")),
+            std::vector<std::string>{"optimization.scenarios.step_share is 0.1, expected a value in [0.2, 1]"});
+  EXPECT_EQ(errors_of(with_gait(R"("optimization": {"scenarios": {"push_probability": 1.5}})")),
+            std::vector<std::string>{"optimization.scenarios.push_probability is 1.5, expected a value in [0, 1]"});
   EXPECT_EQ(preset::parse(with_gait(R"("optimization": {"scenarios": {"obstacle_share_min": 0.2, "obstacle_share_max": 0.6}})"),
                           "x")
                 .optimization.scenarios.obstacle_share_max,
