@@ -116,7 +116,6 @@ void MetricsRecorder::record(const MetricsSample& x) {
       steady_speed_sum_ += v_heading.x() * dt_;
       steady_command_sum_ += cmd.forward_mps * dt_;
       steady_yaw_sum_ += s.base_angular_velocity.z() * dt_;
-      steady_ground_speed_sum_ += s.base_linear_velocity.head<2>().norm() * dt_;
       steady_yaw_command_sum_ += cmd.yaw_rate_radps * dt_;
       steady_s_ += dt_;
     }
@@ -132,6 +131,14 @@ void MetricsRecorder::record(const MetricsSample& x) {
   const long stride = static_cast<long>(std::floor(t / cycle_s_));
   if (stride != stride_index_) {
     close_stride();
+    if (t >= steady_from_s_) {
+      if (steady_stride_started_) {
+        steady_chord_sum_m_ += (p.head<2>() - steady_stride_start_).norm();
+        ++steady_chords_;
+      }
+      steady_stride_start_ = p.head<2>();
+      steady_stride_started_ = true;
+    }
     m_.body_apex_per_stride_m.push_back(p.z());
     stride_index_ = stride;
   } else {
@@ -262,9 +269,12 @@ RolloutMetrics MetricsRecorder::finish(const MetricsEnd& end, double wall_second
   m.steady_command_mps = steady_s_ > 0 ? steady_command_sum_ / steady_s_ : 0.0;
   m.steady_yaw_rate_radps = steady_s_ > 0 ? steady_yaw_sum_ / steady_s_ : 0.0;
   m.steady_yaw_command_radps = steady_s_ > 0 ? steady_yaw_command_sum_ / steady_s_ : 0.0;
-  // A body that turns while it moves runs a circle of radius |v| / |yaw rate|.
-  if (steady_s_ > 0 && std::abs(m.steady_yaw_rate_radps) > 1e-3)
-    m.turning_radius_m = steady_ground_speed_sum_ / steady_s_ / std::abs(m.steady_yaw_rate_radps);
+  // A body that turns while it moves runs a circle of radius |v| / |yaw rate|. The speed is
+  // the path's, stride by stride (chord over cycle time: at 0.5 rad/s a 0.5 s stride turns
+  // by 0.25 rad and its chord is 0.3 % short of the arc), not the instantaneous one: a bound
+  // surges +-0.2 m/s within each stride and, turning in place, would seem to run a 0.4 m circle.
+  if (steady_chords_ > 0 && std::abs(m.steady_yaw_rate_radps) > 1e-3)
+    m.turning_radius_m = steady_chord_sum_m_ / (static_cast<double>(steady_chords_) * cycle_s_) / std::abs(m.steady_yaw_rate_radps);
   m.flight_fraction = evaluated_s_ > 0 ? flight_s_ / evaluated_s_ : 0.0;
   m.estimate_velocity_rms_mps =
       estimate_samples_ > 0 ? std::sqrt(estimate_v2_sum_ / static_cast<double>(estimate_samples_)) : 0.0;

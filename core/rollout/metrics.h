@@ -150,7 +150,13 @@ class MetricsRecorder {
   double steady_from_s_ = 0.0;
   double loaded_foot_n_ = 0.0;
   double steady_s_ = 0.0, steady_speed_sum_ = 0.0, steady_command_sum_ = 0.0;
-  double steady_yaw_sum_ = 0.0, steady_yaw_command_sum_ = 0.0, steady_ground_speed_sum_ = 0.0;
+  double steady_yaw_sum_ = 0.0, steady_yaw_command_sum_ = 0.0;
+  // The path of the steady part, stride by stride: the base's position at the last stride
+  // boundary, and the chords between boundaries (for the turning radius).
+  Eigen::Vector2d steady_stride_start_ = Eigen::Vector2d::Zero();
+  bool steady_stride_started_ = false;
+  double steady_chord_sum_m_ = 0.0;
+  long steady_chords_ = 0;
   std::array<double, 4> last_liftoff_s_{};
   std::array<double, 4> stance_s_{};
   std::array<bool, 4> in_contact_{};
