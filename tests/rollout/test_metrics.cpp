@@ -225,3 +225,44 @@ TEST(MetricsOnASyntheticTrot, HipHeightErrorIsMeasuredAgainstThePlanInStance) {
   none.record(x);
   EXPECT_EQ(none.finish(rollout::MetricsEnd{}, 1.0).hip_height_error_m[0], 0.0);
 }
+
+// The turning radius is the path's: a body that surges back and forth along its heading
+// within every stride (a bound) but turns on the spot has a radius near zero, and one that
+// surges while it runs a 1 m circle has that circle's. An instantaneous-speed radius would
+// read the first as a 0.5 m circle and the second as 1.5 m.
+TEST(MetricsOnASyntheticTurn, TheRadiusIsThePathsNotTheSurges) {
+  constexpr double kYawRate = 0.5, kSurge = 0.03;   // surge: +-3 cm along the heading each stride
+  for (double radius : {0.0, 1.0}) {
+    rollout::Setup setup = setup_with(0.5, 0.5, 0.5, 0.5);
+    rollout::MetricsRecorder rec(starleth(), setup);
+    sim::RobotState s;
+    for (int leg = 0; leg < 4; ++leg) {
+      s.feet[leg].contact = true;
+      s.feet[leg].force = Eigen::Vector3d(0, 0, 60);
+    }
+    for (long i = 0; i < 10000; ++i) {
+      const double t = i * kDt, yaw = kYawRate * t, w = 2 * M_PI / kCycle;
+      const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
+      // On a circle about (0, radius): position radius * (sin yaw, 1 - cos yaw), moving along the heading.
+      const Eigen::Vector2d on_circle = radius * Eigen::Vector2d(std::sin(yaw), 1.0 - std::cos(yaw));
+      const Eigen::Vector2d xy = on_circle + kSurge * std::sin(w * t) * heading;
+      const Eigen::Vector2d v = radius * kYawRate * heading + kSurge * w * std::cos(w * t) * heading +
+                                kSurge * std::sin(w * t) * kYawRate * left;
+      s.base_pose = Eigen::Isometry3d::Identity();
+      s.base_pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      s.base_pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), kBaseZ);
+      s.base_linear_velocity = Eigen::Vector3d(v.x(), v.y(), 0.0);
+      s.base_angular_velocity = Eigen::Vector3d(0, 0, kYawRate);
+      rollout::MetricsSample x;
+      x.gait_time_s = t;
+      x.state = &s;
+      x.command.forward_mps = radius * kYawRate;
+      x.command.yaw_rate_radps = kYawRate;
+      rec.record(x);
+    }
+    const auto m = rec.finish(rollout::MetricsEnd{}, 1.0);
+    EXPECT_NEAR(m.steady_yaw_rate_radps, kYawRate, 1e-9) << radius;
+    // The chord of a stride's 0.25 rad of arc is 0.26 % shorter than the arc.
+    EXPECT_NEAR(m.turning_radius_m, radius, 0.01) << radius;
+  }
+}
