@@ -19,7 +19,8 @@ Placement place_foot(const PlacementInput& in, const MotionParams& p) {
   out.feedback_step = p.placement_feedback_gain * std::sqrt(h / kGravity) * (r.transpose() * (in.velocity - in.desired_velocity));
   // Only when on: adding even a zero term would move every gait in the last bits.
   if (p.placement_integral_gain > 0.0)
-    out.feedback_step += p.placement_integral_gain * std::sqrt(h / kGravity) * in.speed_error_integral;
+    out.feedback_step += p.placement_integral_gain * std::sqrt(h / kGravity) *
+                         Eigen::Vector2d(in.speed_error_integral.x(), p.placement_integral_lateral_share * in.speed_error_integral.y());
   out.feedforward_step = p.placement_feedforward_gain * 0.5 * in.stance_duration_s * (r.transpose() * in.desired_hip_velocity);
   Eigen::Vector2d step = out.feedback_step + out.feedforward_step;
   for (int k = 0; k < 2; ++k) {

@@ -213,7 +213,8 @@ void MotionGenerator::integrate_speed_error(double dt, const MeasuredState& s, c
     const Vec3 v = yaw_matrix(measured_heading).transpose() * s.base_linear_velocity;
     speed_error_integral_ += dt * Eigen::Vector2d(v.x() - c.forward_mps, v.y() - c.lateral_mps);
   }
-  const double limit = kPlacementIntegralLimit / k;
+  const double k_lateral = k * params_.placement_integral_lateral_share;
+  const Eigen::Vector2d limit(kPlacementIntegralLimit / k, k_lateral > 0.0 ? kPlacementIntegralLimit / k_lateral : 0.0);
   speed_error_integral_ = speed_error_integral_.cwiseMax(-limit).cwiseMin(limit);
 }
 

@@ -77,6 +77,11 @@ struct MotionParams : param::Visitable<MotionParams> {
   // standstill command) steps it out. 0 (the default) turns it off. The integral is held
   // within +-kPlacementIntegralLimit / k_i, a bias of at most 0.5 m/s.
   double placement_integral_gain = 0.0;
+  // The lateral axis's share of k_i (1: both axes alike). With the lateral integral on,
+  // the bound turning on the spot drifts sideways ever faster (0.2 m/s after 20 s, where
+  // it drifts not at all without it); its offset is along the heading only, so it runs
+  // with 0.
+  double placement_integral_lateral_share = 1.0;
   double placement_feedforward_gain = 1.0;
   double placement_step_limit_m = 0.25;
   double placement_reach_margin_m = 0.02;
@@ -125,6 +130,7 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
     f(std::string_view("placement_integral_gain"), s.placement_integral_gain, param::with_typical(param::closed(0.0, 10.0), 0.0, 3.0));
+    f(std::string_view("placement_integral_lateral_share"), s.placement_integral_lateral_share, param::closed(0.0, 1.0));
     f(std::string_view("placement_feedforward_gain"), s.placement_feedforward_gain, param::with_typical(param::closed(0.0, 3.0), 0.0, 2.0));
     f(std::string_view("placement_step_limit_m"), s.placement_step_limit_m, param::with_typical(param::open_closed(0.0, 0.5), 0.1, 0.3));
     f(std::string_view("placement_reach_margin_m"), s.placement_reach_margin_m, param::with_typical(param::closed(0.0, 0.2), 0.0, 0.05));

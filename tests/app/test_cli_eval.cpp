@@ -100,28 +100,37 @@ TEST(CliEval, TheFastTrotRunsAMetrePerSecondWithinTheLimits) {
   }
 }
 
-// Turning (issue 12 item 1): the shipped trots turn in place at a commanded 0.5 rad/s and,
-// at 0.5 m/s with it, follow a circle of about 1 m radius. The report's steady yaw rate,
-// its command and the circle's radius.
-TEST(CliEval, TheTrotsTurnInPlaceAndOnACircle) {
+// Turning (issue 12 item 1): the shipped trots and the bound turn in place at a commanded
+// 0.5 rad/s (on a circle of under 0.1 m: the radius is the path's, stride by stride) and
+// follow a circle of about 1 m radius, the trots at 0.5 m/s and 0.5 rad/s, the bound, a
+// slower gait, at 0.25 m/s and 0.25 rad/s. The report's steady yaw rate, its command and
+// the circle's radius; the bound in both engines.
+TEST(CliEval, TheTrotsAndTheBoundTurnInPlaceAndOnACircle) {
   const auto dir = std::filesystem::temp_directory_path() / ("pronk_eval_turn_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (const char* gait : {"trot", "walking_trot"}) {
-    for (double forward : {0.0, 0.5}) {
-      auto p = nlohmann::json::parse(std::ifstream(preset(gait)));
+  struct Turn {
+    const char* gait;
+    const char* engine;
+    double circle_speed_mps;
+  };
+  for (const Turn& t : {Turn{"trot", "bullet", 0.5}, Turn{"walking_trot", "bullet", 0.5}, Turn{"bound", "bullet", 0.25},
+                        Turn{"bound", "mujoco", 0.25}}) {
+    for (bool in_place : {true, false}) {
+      const double forward = in_place ? 0.0 : t.circle_speed_mps, yaw_rate = in_place ? 0.5 : t.circle_speed_mps;
+      auto p = nlohmann::json::parse(std::ifstream(preset(t.gait)));
       p["command"]["forward_end_mps"] = forward;
-      p["command"]["yaw_rate_radps"] = 0.5;
-      const auto file = dir / (std::string(gait) + "_" + std::to_string(forward) + ".json");
+      p["command"]["yaw_rate_radps"] = yaw_rate;
+      const auto file = dir / (std::string(t.gait) + "_" + std::to_string(forward) + ".json");
       std::ofstream(file) << p.dump();
-      const auto r = run_pronk("eval --json --preset " + file.string());
+      const auto r = run_pronk("eval --json --engine " + std::string(t.engine) + " --preset " + file.string());
       ASSERT_EQ(r.status, 0) << r.err;
       const auto j = nlohmann::json::parse(r.out);
-      const std::string at = std::string(gait) + " at " + std::to_string(forward) + " m/s";
+      const std::string at = std::string(t.gait) + " (" + t.engine + ") at " + std::to_string(forward) + " m/s";
       EXPECT_FALSE(j["fell"].get<bool>()) << at;
-      EXPECT_DOUBLE_EQ(j["steady_yaw_command_radps"].get<double>(), 0.5) << at;
-      EXPECT_NEAR(j["steady_yaw_rate_radps"].get<double>(), 0.5, 0.05) << at;
+      EXPECT_DOUBLE_EQ(j["steady_yaw_command_radps"].get<double>(), yaw_rate) << at;
+      EXPECT_NEAR(j["steady_yaw_rate_radps"].get<double>(), yaw_rate, 0.1 * yaw_rate) << at;
       ASSERT_FALSE(j["turning_radius_m"].is_null()) << at;
-      if (forward == 0.0)
+      if (in_place)
         EXPECT_LT(j["turning_radius_m"].get<double>(), 0.1) << at << ": in place";
       else
         EXPECT_NEAR(j["turning_radius_m"].get<double>(), 1.0, 0.1) << at << ": the circle";

@@ -66,6 +66,11 @@ TEST(FootPlacement, IntegralFeedbackStepsOutASteadyOffset) {
   const double k = 0.5 * std::sqrt((0.42 - 0.025) / kGravity);
   EXPECT_NEAR(out.feedback_step.x(), k * 0.2, 1e-12);
   EXPECT_NEAR(out.feedback_step.y(), -k * 0.1, 1e-12);
+  // The lateral share scales the lateral axis only.
+  p.placement_integral_lateral_share = 0.25;
+  const Placement quarter = place_foot(in, p);
+  EXPECT_NEAR(quarter.feedback_step.x(), k * 0.2, 1e-12);
+  EXPECT_NEAR(quarter.feedback_step.y(), -0.25 * k * 0.1, 1e-12);
 }
 
 TEST(FootPlacement, LargerSpeedErrorStepsFurther) {

@@ -322,6 +322,34 @@ TEST(MotionGenerator, IntegralFeedbackAccumulatesTheSpeedErrorWithinItsLimit) {
   EXPECT_NEAR(back_step(1), k * 0.2 * dt, 1e-9);
 }
 
+// With the lateral share 0 only the speed error along the heading is integrated: a robot
+// held still while commanded 0.2 m/s forward and 0.1 m/s to the left steps back as with
+// both axes on, and its swing targets stay where the proportional step puts them sideways.
+TEST(MotionGenerator, AZeroLateralShareIntegratesAlongTheHeadingOnly) {
+  const double dt = 0.0025;
+  MotionParams both, heading_only;
+  both.placement_integral_gain = heading_only.placement_integral_gain = 2.0;
+  heading_only.placement_integral_lateral_share = 0.0;
+  MotionGenerator plain(pattern("trot"), MotionParams{}, geometry()), a(pattern("trot"), both, geometry()),
+      b(pattern("trot"), heading_only, geometry());
+  const MeasuredState s = standing();
+  const Command c{0.2, 0.1, 0.0};
+  MotionPlan p0 = plain.update(0.0, s, c), pa = a.update(0.0, s, c), pb = b.update(0.0, s, c);
+  for (int i = 0; i < 40; ++i) {
+    p0 = plain.update(dt, s, c);
+    pa = a.update(dt, s, c);
+    pb = b.update(dt, s, c);
+  }
+  const int leg = p0.legs[gait::LF].state == LegState::Swing ? gait::LF : gait::RF;
+  const Vec3 da = pa.legs[leg].touchdown_target - p0.legs[leg].touchdown_target;
+  const Vec3 db = pb.legs[leg].touchdown_target - p0.legs[leg].touchdown_target;
+  const double h = 0.42 - geometry().foot_radius_m, k = 2.0 * std::sqrt(h / kGravity);
+  EXPECT_NEAR(da.x(), -k * 0.2 * 40 * dt, 1e-9);
+  EXPECT_NEAR(da.y(), -k * 0.1 * 40 * dt, 1e-9);
+  EXPECT_NEAR(db.x(), da.x(), 1e-12);
+  EXPECT_NEAR(db.y(), 0.0, 1e-12);
+}
+
 TEST(MotionGenerator, YawRateTurnsTheHeading) {
   const double dt = 0.0025;
   MotionGenerator mg(pattern("trot"), MotionParams{}, geometry());
