@@ -31,6 +31,16 @@ rollout::Setup setup_with(double duty, double lag_fore, double lag_pair, double 
   return s;
 }
 
+// Every foot down, carrying 60 N.
+sim::RobotState on_four_loaded_feet() {
+  sim::RobotState s;
+  for (int leg = 0; leg < 4; ++leg) {
+    s.feet[leg].contact = true;
+    s.feet[leg].force = Eigen::Vector3d(0, 0, 60);
+  }
+  return s;
+}
+
 // Each leg's stance starts at its touch-down phase (LF 0) and lasts `duty`; in swing the
 // foot rises to kFootApex. In `pronk` mode the base hops kHop in the flight phase (all
 // feet up), and LF keeps 5 N on the ground for the first half of it (below the 10 N
@@ -130,11 +140,7 @@ TEST(MetricsOnASyntheticTrot, DiagonalLagsAndNoFlight) {
 TEST(MetricsOnASyntheticTrot, ABounceShorterThanTwentyMillisecondsIsNoNewFootfall) {
   rollout::Setup setup = setup_with(0.5, 0.5, 0.5, 0.5);
   rollout::MetricsRecorder rec(starleth(), setup);
-  sim::RobotState s;
-  for (int leg = 0; leg < 4; ++leg) {
-    s.feet[leg].contact = true;
-    s.feet[leg].force = Eigen::Vector3d(0, 0, 60);
-  }
+  sim::RobotState s = on_four_loaded_feet();
   // LF: down, up for 10 ms (a bounce), down again, then a real 100 ms swing.
   for (long i = 0; i < 3000; ++i) {
     const double t = i * kDt;
@@ -228,18 +234,14 @@ TEST(MetricsOnASyntheticTrot, HipHeightErrorIsMeasuredAgainstThePlanInStance) {
 
 // The turning radius is the path's: a body that surges back and forth along its heading
 // within every stride (a bound) but turns on the spot has a radius near zero, and one that
-// surges while it runs a 1 m circle has that circle's. An instantaneous-speed radius would
-// read the first as a 0.5 m circle and the second as 1.5 m.
+// surges while it runs a 1 m circle has that circle's. An instantaneous-speed radius reads
+// the first as a 0.48 m circle.
 TEST(MetricsOnASyntheticTurn, TheRadiusIsThePathsNotTheSurges) {
   constexpr double kYawRate = 0.5, kSurge = 0.03;   // surge: +-3 cm along the heading each stride
   for (double radius : {0.0, 1.0}) {
     rollout::Setup setup = setup_with(0.5, 0.5, 0.5, 0.5);
     rollout::MetricsRecorder rec(starleth(), setup);
-    sim::RobotState s;
-    for (int leg = 0; leg < 4; ++leg) {
-      s.feet[leg].contact = true;
-      s.feet[leg].force = Eigen::Vector3d(0, 0, 60);
-    }
+    sim::RobotState s = on_four_loaded_feet();
     for (long i = 0; i < 10000; ++i) {
       const double t = i * kDt, yaw = kYawRate * t, w = 2 * M_PI / kCycle;
       const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
