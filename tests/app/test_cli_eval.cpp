@@ -79,25 +79,33 @@ TEST(CliEval, TheA1TrotAndBoundRun20SecondsWithoutAFallWithinItsLimits) {
   }
 }
 
-// The fast trot (issue 12 item 1): 1.0 m/s or more once the ramp is over, tracking its
-// command within 10 %, in both engines, within the robot's limits (20 Nm, 10 rad/s,
-// 180 W): its report names no limit and does not say simulation only.
-TEST(CliEval, TheFastTrotRunsAMetrePerSecondWithinTheLimits) {
+// The fast gaits (issue 12 item 1) run their item's speed or more once the ramp is over,
+// tracking their command within 10 %, in both engines, in their own gait class, within the
+// robot's limits (20 Nm, 10 rad/s, 180 W): the report names no limit and does not say
+// simulation only.
+static void expect_fast_within_limits(const char* name, double min_speed_mps, const char* gait_class) {
   for (const char* engine : {"bullet", "mujoco"}) {
-    const auto r = run_pronk(std::string("eval --json --engine ") + engine + " --preset " + preset("fast_trot"));
+    const auto r = run_pronk(std::string("eval --json --engine ") + engine + " --preset " + preset(name));
     if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_FALSE(j["fell"].get<bool>()) << engine;
+    const std::string at = std::string(name) + " in " + engine;
+    EXPECT_FALSE(j["fell"].get<bool>()) << at;
     const double v = j["steady_speed_mps"].get<double>(), command = j["steady_command_mps"].get<double>();
-    EXPECT_GE(v, 1.0) << engine;
-    EXPECT_NEAR(v, command, 0.1 * command) << engine;
-    EXPECT_FALSE(j["simulation_only"].get<bool>());
-    EXPECT_EQ(j["gait_classes_seen"], nlohmann::json::parse(R"(["trot"])")) << engine;
-    EXPECT_TRUE(j["limits_exceeded"].empty()) << engine << " " << j["limits_exceeded"];
-    EXPECT_LE(j["peak_joint_speed_radps"].get<double>(), 10.0) << engine;
-    EXPECT_LE(j["peak_power_w"].get<double>(), 180.0) << engine;
+    EXPECT_GE(v, min_speed_mps) << at;
+    EXPECT_NEAR(v, command, 0.1 * command) << at;
+    EXPECT_FALSE(j["simulation_only"].get<bool>()) << at;
+    EXPECT_EQ(j["gait_classes_seen"], nlohmann::json::array({gait_class})) << at;
+    EXPECT_TRUE(j["limits_exceeded"].empty()) << at << " " << j["limits_exceeded"];
+    EXPECT_LE(j["peak_joint_speed_radps"].get<double>(), 10.0) << at;
+    EXPECT_LE(j["peak_power_w"].get<double>(), 180.0) << at;
   }
+}
+
+TEST(CliEval, TheFastTrotRunsAMetrePerSecondWithinTheLimits) { expect_fast_within_limits("fast_trot", 1.0, "trot"); }
+
+TEST(CliEval, TheFastPronkRunsPointEightMetresPerSecondWithinTheLimits) {
+  expect_fast_within_limits("fast_pronk", 0.8, "pronk");
 }
 
 // Turning (issue 12 item 1): the shipped trots and the bound turn in place at a commanded
@@ -164,7 +172,7 @@ TEST_P(EveryPresetInMujoco, Runs20SecondsWithoutAFall) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryPresetInMujoco,
                          ::testing::Values("stand", "static_walk", "walking_trot", "trot", "running_trot", "flying_trot",
-                                           "pronk", "bound", "pace", "transverse_gallop", "auto", "fast_trot", "a1/trot",
+                                           "pronk", "bound", "pace", "transverse_gallop", "auto", "fast_trot", "fast_pronk", "a1/trot",
                                            "a1/bound"),
                          [](const auto& info) {
                            std::string name = info.param;

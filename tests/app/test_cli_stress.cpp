@@ -76,7 +76,7 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
-                                                              "fast_trot", "pace", "running_trot", "flying_trot", "bound",
+                                                              "fast_trot", "fast_pronk", "pace", "running_trot", "flying_trot", "bound",
                                                               "transverse_gallop", "auto",
                                                               "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
@@ -127,7 +127,8 @@ INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
                          ::testing::Values("walking_trot", "trot", "static_walk", "pronk", "flying_trot"));
 
 // The same for the unseen 5 cm step up (issue 12 item 1): the fast trot climbs it at
-// 1 m/s wherever its feet meet the riser, in both engines (docs/results.md, session 19).
+// The fast gaits climb the unseen step wherever their feet meet the riser, in both engines
+// (docs/results.md, sessions 19 and 20): the trot at 1 m/s, the pronk at 0.83 m/s.
 class StepUpAtManyPlacements : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(StepUpAtManyPlacements, ClimbsItAlmostEverywhere) {
@@ -139,7 +140,7 @@ TEST_P(StepUpAtManyPlacements, ClimbsItAlmostEverywhere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StepUpAtManyPlacements,
-                         ::testing::Combine(::testing::Values("fast_trot"), ::testing::Values("bullet", "mujoco")),
+                         ::testing::Combine(::testing::Values("fast_trot", "fast_pronk"), ::testing::Values("bullet", "mujoco")),
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
                          });
