@@ -131,6 +131,7 @@ TEST(CliEval, TheTrotsAndTheBoundTurnInPlaceAndOnACircle) {
       const auto file = dir / (std::string(t.gait) + "_" + std::to_string(forward) + ".json");
       std::ofstream(file) << p.dump();
       const auto r = run_pronk("eval --json --engine " + std::string(t.engine) + " --preset " + file.string());
+      if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
       ASSERT_EQ(r.status, 0) << r.err;
       const auto j = nlohmann::json::parse(r.out);
       const std::string at = std::string(t.gait) + " (" + t.engine + ") at " + std::to_string(forward) + " m/s";
