@@ -271,8 +271,9 @@ RolloutMetrics MetricsRecorder::finish(const MetricsEnd& end, double wall_second
   m.steady_yaw_command_radps = steady_s_ > 0 ? steady_yaw_command_sum_ / steady_s_ : 0.0;
   // A body that turns while it moves runs a circle of radius |v| / |yaw rate|. The speed is
   // the path's, stride by stride (chord over cycle time: at 0.5 rad/s a 0.5 s stride turns
-  // by 0.25 rad and its chord is 0.3 % short of the arc), not the instantaneous one: a bound
-  // surges +-0.2 m/s within each stride and, turning in place, would seem to run a 0.4 m circle.
+  // by 0.25 rad and its chord is 0.3 % short of the arc), not the instantaneous one: the bound
+  // surges +-0.2 m/s within each stride and, turning in place at 0.5 rad/s, read as a 0.28 m
+  // circle.
   if (steady_chords_ > 0 && std::abs(m.steady_yaw_rate_radps) > 1e-3)
     m.turning_radius_m = steady_chord_sum_m_ / (static_cast<double>(steady_chords_) * cycle_s_) / std::abs(m.steady_yaw_rate_radps);
   m.flight_fraction = evaluated_s_ > 0 ? flight_s_ / evaluated_s_ : 0.0;

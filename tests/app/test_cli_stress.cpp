@@ -126,9 +126,9 @@ TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
 INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
                          ::testing::Values("walking_trot", "trot", "static_walk", "pronk", "flying_trot"));
 
-// The same for the unseen 5 cm step up (issue 12 item 1): the fast trot climbs it at
-// The fast gaits climb the unseen step wherever their feet meet the riser, in both engines
-// (docs/results.md, sessions 19 and 20): the trot at 1 m/s, the pronk at 0.83 m/s.
+// The same for the unseen 5 cm step up (issue 12 item 1): the fast gaits climb it wherever
+// their feet meet the riser, in both engines (docs/results.md, sessions 19 and 20): the
+// trot at 1 m/s, the pronk at 0.83 m/s.
 class StepUpAtManyPlacements : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
 
 TEST_P(StepUpAtManyPlacements, ClimbsItAlmostEverywhere) {
