@@ -108,6 +108,20 @@ TEST(CliEval, TheFastPronkRunsPointEightMetresPerSecondWithinTheLimits) {
   expect_fast_within_limits("fast_pronk", 0.8, "pronk");
 }
 
+// With robot-like sensor noise (--noise: 1 cm on the base position) the pronk's feet
+// targets jittered with the estimate and whipped its joints to 25-26 rad/s; the base
+// position filter (10 ms) keeps them near the other gaits' noisy peaks (13-15 rad/s).
+TEST(CliEval, TheFastPronksJointsStayNearTheirLimitUnderSensorNoise) {
+  for (const char* engine : {"bullet", "mujoco"}) {
+    const auto r = run_pronk(std::string("eval --json --noise --engine ") + engine + " --preset " + preset("fast_pronk"));
+    if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["fell"].get<bool>()) << engine;
+    EXPECT_LE(j["peak_joint_speed_radps"].get<double>(), 16.0) << engine;
+  }
+}
+
 // Turning (issue 12 item 1): the shipped trots and the bound turn in place at a commanded
 // 0.5 rad/s (on a circle of under 0.1 m: the radius is the path's, stride by stride) and
 // follow a circle of about 1 m radius, the trots at 0.5 m/s and 0.5 rad/s, the bound, a
