@@ -99,6 +99,7 @@ void MotionGenerator::start(const MeasuredState& s) {
   follow_transition();
   heading_ = heading_of(s.base_orientation);
   speed_error_integral_.setZero();
+  brake_start_s_ = -1.0;
   const gait::GaitState g = clock_.state();
   for (int leg = 0; leg < gait::kNumLegs; ++leg) {
     LegMemory& m = legs_[leg];
@@ -148,6 +149,7 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
       // plan: the foot ran into something.
       m.stumble_phase = ls.phase;
       m.stumble_foot = s.foot_position[leg];
+      brake_start_s_ = g.time_s;
     } else if (ls.state == gait::LegState::Stance && m.state == gait::LegState::Swing) {
       // Without contact yet (a late touch-down) hold the target the swing aimed at; the
       // measured foothold replaces it when the contact comes.
@@ -164,8 +166,10 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
   }
 
   const double measured_heading = heading_of(s.base_orientation);
+  // The integral sees the command itself: a reflex's brief braking is not a speed offset.
   integrate_speed_error(dt, s, c, measured_heading);
-  for (int leg = 0; leg < gait::kNumLegs; ++leg) plan_leg(leg, s, c, measured_heading);
+  const Command cb = braked(c, g.time_s);
+  for (int leg = 0; leg < gait::kNumLegs; ++leg) plan_leg(leg, s, cb, measured_heading);
 
   // The ground under the robot: the feet's last footholds (a swing leg's is where it lifted
   // off), down by the foot radius.
@@ -196,10 +200,20 @@ const MotionPlan& MotionGenerator::update(double dt, const MeasuredState& s, con
                                      Eigen::AngleAxisd(h.pitch_rad, Vec3::UnitY()));
   b.orientation.normalize();
   // The command is in the robot's own heading frame: "forward" is where it faces.
-  const Vec3 v_cmd = yaw_matrix(measured_heading) * Vec3(c.forward_mps, c.lateral_mps, 0.0);
+  const Vec3 v_cmd = yaw_matrix(measured_heading) * Vec3(cb.forward_mps, cb.lateral_mps, 0.0);
   b.linear_velocity = {v_cmd.x(), v_cmd.y(), h.height_rate_mps};
   b.angular_velocity = c.yaw_rate_radps * Vec3::UnitZ() + h.pitch_rate_radps * (yaw_matrix(heading_) * Vec3::UnitY());
   return plan_;
+}
+
+Command MotionGenerator::braked(const Command& c, double t) const {
+  const double window = params_.stumble_brake_s;
+  if (!(params_.stumble_brake > 0.0) || brake_start_s_ < 0.0 || t - brake_start_s_ >= window) return c;
+  const double keep = 1.0 - params_.stumble_brake * (1.0 - (t - brake_start_s_) / window);
+  Command out = c;
+  out.forward_mps *= keep;
+  out.lateral_mps *= keep;
+  return out;
 }
 
 void MotionGenerator::integrate_speed_error(double dt, const MeasuredState& s, const Command& c, double measured_heading) {

@@ -77,6 +77,8 @@ class MotionGenerator {
   void plan_leg(int leg, const MeasuredState& state, const Command& command, double measured_heading);
   // Adds this tick's (v - v_des) dt to the placement's integral feedback, held in its limit.
   void integrate_speed_error(double dt, const MeasuredState& state, const Command& command, double measured_heading);
+  // The command less the stumble brake's share (MotionParams::stumble_brake) at gait time t.
+  Command braked(const Command& command, double t) const;
 
   // The motion parameters at the clock's transition progress; the target once it ends.
   void follow_transition();
@@ -95,6 +97,7 @@ class MotionGenerator {
   std::array<LegMemory, gait::kNumLegs> legs_{};
   double heading_ = 0.0;
   Eigen::Vector2d speed_error_integral_ = Eigen::Vector2d::Zero();   // placement_integral_gain's state
+  double brake_start_s_ = -1.0;   // gait time of the last stumble; < 0: none since the start
   bool started_ = false;
   MotionPlan plan_;
 };

@@ -65,6 +65,13 @@ struct MotionParams : param::Visitable<MotionParams> {
   // whose apex comes late meets a riser's edge on its way down, and taken for a
   // touch-down there the foot stands on the edge and slides off it.
   double stumble_phase_max = 0.6;
+  // Stumble brake: a stumble (the reflex starting on any leg) also takes this share of the
+  // commanded speed off the plan, given back linearly over stumble_brake_s. A fast gait
+  // whose fore foot is held at an unseen riser runs over it and pitches onto its nose;
+  // slowed, it has the time its swing needs to climb (the fast trot climbs a 5 cm step
+  // at 1.0 m/s, not at 1.2). 0 (the default) is no brake.
+  double stumble_brake = 0.0;
+  double stumble_brake_s = 0.3;
 
   // Inverted-pendulum foot placement: feedback k_fb (v_ref - v_des) sqrt(h / g),
   // feed-forward gain * v_des T_stance / 2, both clamped to +-step_limit fore-aft and
@@ -127,6 +134,8 @@ struct MotionParams : param::Visitable<MotionParams> {
     f(std::string_view("stumble_release"), s.stumble_release, param::with_typical(param::closed(0.0, 1.0), 0.0, 0.6));
     f(std::string_view("stumble_resume"), s.stumble_resume, param::with_typical(param::closed(0.02, 0.5), 0.05, 0.3));
     f(std::string_view("stumble_phase_max"), s.stumble_phase_max, param::with_typical(param::closed(0.25, 1.0), 0.5, 0.9));
+    f(std::string_view("stumble_brake"), s.stumble_brake, param::with_typical(param::closed(0.0, 1.0), 0.0, 0.8));
+    f(std::string_view("stumble_brake_s"), s.stumble_brake_s, param::with_typical(param::closed(0.02, 2.0), 0.1, 0.6));
     f(std::string_view("swing_lateral_end"), s.swing_lateral_end, param::with_typical(param::open_closed(0.0, 1.0), 0.4, 1.0));
     f(std::string_view("placement_feedback_gain"), s.placement_feedback_gain, param::with_typical(param::closed(0.0, 5.0), 0.0, 2.0));
     f(std::string_view("placement_integral_gain"), s.placement_integral_gain, param::with_typical(param::closed(0.0, 10.0), 0.0, 3.0));

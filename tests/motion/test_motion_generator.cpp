@@ -589,3 +589,56 @@ TEST(StumbleReflex, AReleasedFootSwingsOnBeforeItsLiftIsComplete) {
     EXPECT_GT(std::abs(released[i].foot.x() - plain[i].foot.x()), 0.005) << "phase " << quick[i].phase;
   }
 }
+
+namespace {
+
+// The plan's forward speed over the 0.5 s after RF meets something at swing phase 0.4
+// (commanded 0.2 m/s), one sample per tick; the first is the stumble's own tick.
+std::vector<double> planned_speed_after_contact(const MotionParams& p) {
+  MotionGenerator mg(pattern("trot"), p, geometry());
+  const double dt = 0.0025;
+  MeasuredState s = standing();
+  const MotionPlan* plan = &mg.update(0.0, s, {0.2, 0.0, 0.0});
+  bool was_stance = false;
+  for (int i = 0; i < 4000; ++i) {
+    s = follow_steadily(*plan, s, dt, 0.2);
+    plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+    const auto& rf = plan->legs[gait::RF];
+    if (rf.state == LegState::Stance) was_stance = true;
+    if (was_stance && rf.state == LegState::Swing && rf.phase >= 0.4) break;
+  }
+  s = follow_steadily(*plan, s, dt, 0.2);
+  s.foot_contact[gait::RF] = true;
+  std::vector<double> out;
+  for (int i = 0; i < 200; ++i) {
+    plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+    out.push_back(plan->body.linear_velocity.x());
+    s = follow_steadily(*plan, s, dt, 0.2);
+  }
+  return out;
+}
+
+}  // namespace
+
+// stumble_brake: a stumble takes that share of the commanded speed off the plan and gives
+// it back linearly over stumble_brake_s; without the brake the plan keeps the command.
+TEST(StumbleReflex, TheBrakeSlowsThePlanAfterAStumbleAndGivesTheSpeedBack) {
+  MotionParams p;
+  p.stumble_lift_m = 0.06;
+  const auto unbraked = planned_speed_after_contact(p);
+  for (double v : unbraked) EXPECT_NEAR(v, 0.2, 1e-12);
+
+  p.stumble_brake = 0.5;
+  p.stumble_brake_s = 0.3;
+  const auto braked = planned_speed_after_contact(p);
+  ASSERT_EQ(braked.size(), 200u);
+  EXPECT_NEAR(braked[0], 0.1, 1e-9) << "half the command at the stumble";
+  // 0.15 s (60 ticks) later, half-way back: 0.15 m/s; from 0.3 s on, the command.
+  EXPECT_NEAR(braked[60], 0.15, 1e-9);
+  for (std::size_t i = 1; i < 119; ++i) EXPECT_GT(braked[i], braked[i - 1]) << i;
+  for (std::size_t i = 121; i < braked.size(); ++i) EXPECT_NEAR(braked[i], 0.2, 1e-12) << i;
+
+  // No stumble, no brake: the reflex off, the brake set.
+  p.stumble_lift_m = 0.0;
+  for (double v : planned_speed_after_contact(p)) EXPECT_NEAR(v, 0.2, 1e-12);
+}
