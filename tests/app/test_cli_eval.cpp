@@ -109,8 +109,9 @@ TEST(CliEval, TheFastPronkRunsPointEightMetresPerSecondWithinTheLimits) {
 }
 
 // With robot-like sensor noise (--noise: 1 cm on the base position) the pronk's feet
-// targets jittered with the estimate and whipped its joints to 25-26 rad/s; the base
-// position filter (10 ms) keeps them near the other gaits' noisy peaks (13-15 rad/s).
+// targets jittered with the estimate and whipped its joints to 24.7 / 26.3 rad/s (session
+// 20's preset, seed 1); the base position filter (10 ms) keeps them near the other gaits'
+// noisy peaks (13.5-16 rad/s).
 TEST(CliEval, TheFastPronksJointsStayNearTheirLimitUnderSensorNoise) {
   for (const char* engine : {"bullet", "mujoco"}) {
     const auto r = run_pronk(std::string("eval --json --noise --engine ") + engine + " --preset " + preset("fast_pronk"));
