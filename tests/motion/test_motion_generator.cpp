@@ -402,22 +402,29 @@ MeasuredState follow_steadily(const MotionPlan& plan, const MeasuredState& prev,
   return s;
 }
 
-std::vector<SwingSample> swing_after_contact(const MotionParams& p, double contact_phase, Eigen::Vector3d* met = nullptr,
-                                             double held_back_m = 0.0, int held_ticks = 3) {
-  MotionGenerator mg(pattern("trot"), p, geometry());
-  const double dt = 0.0025;
-  MeasuredState s = standing();
+// Plays the trot back from standing, commanded 0.2 m/s, until RF is `phase` into a swing
+// that started in this playback; returns that tick's plan, `s` the state that follows it.
+const MotionPlan* play_to_rf_swing_phase(MotionGenerator& mg, MeasuredState& s, double dt, double phase) {
+  s = standing();
   const MotionPlan* plan = &mg.update(0.0, s, {0.2, 0.0, 0.0});
   bool was_stance = plan->legs[gait::RF].state == LegState::Stance;
-  // Wait for a swing that started in this playback.
   for (int i = 0; i < 4000; ++i) {
     s = follow_steadily(*plan, s, dt, 0.2);
     plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
     const auto& rf = plan->legs[gait::RF];
     if (rf.state == LegState::Stance) was_stance = true;
-    if (was_stance && rf.state == LegState::Swing && rf.phase >= contact_phase) break;
+    if (was_stance && rf.state == LegState::Swing && rf.phase >= phase) break;
   }
   s = follow_steadily(*plan, s, dt, 0.2);
+  return plan;
+}
+
+std::vector<SwingSample> swing_after_contact(const MotionParams& p, double contact_phase, Eigen::Vector3d* met = nullptr,
+                                             double held_back_m = 0.0, int held_ticks = 3) {
+  MotionGenerator mg(pattern("trot"), p, geometry());
+  const double dt = 0.0025;
+  MeasuredState s;
+  const MotionPlan* plan = play_to_rf_swing_phase(mg, s, dt, contact_phase);
   if (held_back_m > 0.0) {
     for (int k = 1; k < held_ticks; ++k) {
       s.foot_position[gait::RF].x() -= held_back_m;
@@ -597,21 +604,12 @@ namespace {
 std::vector<double> planned_speed_after_contact(const MotionParams& p) {
   MotionGenerator mg(pattern("trot"), p, geometry());
   const double dt = 0.0025;
-  MeasuredState s = standing();
-  const MotionPlan* plan = &mg.update(0.0, s, {0.2, 0.0, 0.0});
-  bool was_stance = false;
-  for (int i = 0; i < 4000; ++i) {
-    s = follow_steadily(*plan, s, dt, 0.2);
-    plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
-    const auto& rf = plan->legs[gait::RF];
-    if (rf.state == LegState::Stance) was_stance = true;
-    if (was_stance && rf.state == LegState::Swing && rf.phase >= 0.4) break;
-  }
-  s = follow_steadily(*plan, s, dt, 0.2);
+  MeasuredState s;
+  play_to_rf_swing_phase(mg, s, dt, 0.4);
   s.foot_contact[gait::RF] = true;
   std::vector<double> out;
   for (int i = 0; i < 200; ++i) {
-    plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
+    const MotionPlan* plan = &mg.update(dt, s, {0.2, 0.0, 0.0});
     out.push_back(plan->body.linear_velocity.x());
     s = follow_steadily(*plan, s, dt, 0.2);
   }
