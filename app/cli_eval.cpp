@@ -136,9 +136,10 @@ void print_text(const std::string& source, const model::RobotModel& robot, const
               m.hop_height_m, m.foot_clearance_m);
   std::printf("hips       %+.3f m fore, %+.3f m hind against the plan in stance (mean of measured - planned)\n",
               m.hip_height_error_m[0], m.hip_height_error_m[1]);
-  std::printf("estimator  velocity error %.3f m/s RMS; at the end position drift %.3f m, height %+.3f m, heading %+.3f rad\n",
+  std::printf("estimator  velocity error %.3f m/s RMS; at the end position drift %.3f m, height %+.3f m, heading %+.3f rad;"
+              " %d foot slips gated\n",
               m.estimate_velocity_rms_mps, m.estimate_position_drift_m, m.estimate_height_error_m,
-              m.estimate_heading_error_rad);
+              m.estimate_heading_error_rad, m.estimator_slips);
   std::string seen;
   for (const auto& g : gaits_seen) seen += (seen.empty() ? "" : " -> ") + g;
   std::printf("gaits      %s (the classes the measured footfalls ran, in order)\n", seen.empty() ? "none measured" : seen.c_str());

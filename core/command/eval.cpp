@@ -91,7 +91,8 @@ nlohmann::ordered_json eval_json(const Evaluation& e) {
   j["estimator"] = {{"velocity_rms_mps", m.estimate_velocity_rms_mps},
                     {"position_drift_m", m.estimate_position_drift_m},
                     {"height_error_m", m.estimate_height_error_m},
-                    {"heading_error_rad", m.estimate_heading_error_rad}};
+                    {"heading_error_rad", m.estimate_heading_error_rad},
+                    {"slips", m.estimator_slips}};
   j["legs"] = J::object();
   for (int leg = 0; leg < 4; ++leg) {
     const auto& f = m.legs[leg];

@@ -65,6 +65,14 @@ struct EstimatorParams : param::Visitable<EstimatorParams> {
   // 1: the feet are spheres that roll in stance (StarlETH's), and the kinematic
   // measurement takes the point that stays put; 0: point feet whose centre stays put.
   double foot_rolls = 1.0;
+  // Slip gate: a foot in contact whose kinematic innovation is further than this from the
+  // filter's prediction (its squared Mahalanobis distance, 3 degrees of freedom) is taken
+  // to slide, and its foothold is re-anchored where the kinematics put it (the swing
+  // noise over the step) instead of dragging the base along. 0: off. Without it a foot
+  // landing alone on a slippery plank at 1.2 m/s read as the base moving 1.5 m sideways
+  // and turning 0.45 rad in 25 ms (docs/results.md, session 22); planted feet stay below
+  // 1 in the shipped gaits, so 16 (p = 0.001) gates only real slips.
+  double slip_gate_chi2 = 16.0;
   bool operator==(const EstimatorParams&) const = default;
 
   // An ideal IMU and ideal encoders (the filter still needs finite noise: it uses a floor).
@@ -100,6 +108,7 @@ struct EstimatorParams : param::Visitable<EstimatorParams> {
     f(std::string_view("initial_velocity_mps"), s.initial_velocity_mps, with_typical(closed(0.0, 10.0), 0.0, 1.0));
     f(std::string_view("initial_orientation_rad"), s.initial_orientation_rad, with_typical(closed(0.0, 3.2), 0.0, 0.2));
     f(std::string_view("foot_rolls"), s.foot_rolls, closed(0.0, 1.0));
+    f(std::string_view("slip_gate_chi2"), s.slip_gate_chi2, with_typical(closed(0.0, 1e6), 4.0, 100.0));
   }
 };
 

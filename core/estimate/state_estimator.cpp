@@ -42,6 +42,7 @@ void StateEstimator::reset(const Eigen::Isometry3d& base_pose, const model::Join
   // Until the first update the feet have no contact history: the first step treats them
   // as free, so they re-anchor on their kinematics (the base keeps its own prior).
   last_contact_.fill(false);
+  slips_ = 0;
 
   // Independent initial errors: the base's priors, and per foot the kinematic
   // measurement's noise. The feet then follow from p_i = r + C s_i: dp_i = dr - C [s_i]x
@@ -75,7 +76,7 @@ void StateEstimator::update(const ImuReading& imu, const model::JointVector& q, 
                             const std::array<bool, model::kNumLegs>& contact, double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("StateEstimator::update: dt must be positive");
   predict(imu, contact, dt);
-  correct(q);
+  correct(q, dt);
 }
 
 void StateEstimator::predict(const ImuReading& imu, const std::array<bool, model::kNumLegs>& contact, double dt) {
@@ -164,7 +165,7 @@ Vec3 StateEstimator::rolling_foot_point(int leg, const model::LegFrames& frames)
   return frames[3].translation() - orientation_.transpose() * Vec3(r * phi_y, -r * phi_x, 0.0);
 }
 
-void StateEstimator::correct(const model::JointVector& q) {
+void StateEstimator::correct(const model::JointVector& q, double dt) {
   // Bloesch Sec. III-C: s_i = C^T (p_i - r) + n_i, with n_i the encoder noise through the
   // leg Jacobian plus the kinematic model error. Its error Jacobian, for C = C^ Exp(dphi):
   //   ds_i = -C^T dr + [s_i]x dphi + C^T dp_i.
@@ -182,18 +183,41 @@ void StateEstimator::correct(const model::JointVector& q) {
     const Mat3 J = model_.foot_jacobian(leg, frames);
     Rn.block<3, 3>(3 * leg, 3 * leg) = var(params_.joint_angle_noise_rad) * J * J.transpose() +
                                        var(params_.foot_position_noise_m) * Mat3::Identity();
-    // P H_i^T = -P_r C + P_phi [s]x^T + P_p C, and [s]x^T = -[s]x.
-    const int i = FEET + 3 * leg;
-    PHt.middleCols<3>(3 * leg) = (P_.middleCols<3>(i) - P_.middleCols<3>(R_)) * orientation_ -
-                                 P_.middleCols<3>(PHI) * s_cross[leg];
   }
-  Mat12 S = Rn;
-  for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    const int i = FEET + 3 * leg;
-    S.middleRows<3>(3 * leg) += Ct * (PHt.middleRows<3>(i) - PHt.middleRows<3>(R_)) +
-                                s_cross[leg] * PHt.middleRows<3>(PHI);
+  Mat12 S;
+  const auto innovation_covariance = [&] {
+    for (int leg = 0; leg < model::kNumLegs; ++leg) {
+      // P H_i^T = -P_r C + P_phi [s]x^T + P_p C, and [s]x^T = -[s]x.
+      const int i = FEET + 3 * leg;
+      PHt.middleCols<3>(3 * leg) = (P_.middleCols<3>(i) - P_.middleCols<3>(R_)) * orientation_ -
+                                   P_.middleCols<3>(PHI) * s_cross[leg];
+    }
+    S = Rn;
+    for (int leg = 0; leg < model::kNumLegs; ++leg) {
+      const int i = FEET + 3 * leg;
+      S.middleRows<3>(3 * leg) += Ct * (PHt.middleRows<3>(i) - PHt.middleRows<3>(R_)) +
+                                  s_cross[leg] * PHt.middleRows<3>(PHI);
+    }
+    S = 0.5 * (S + S.transpose());
+  };
+  innovation_covariance();
+  // The slip gate: a planted foot far from where the filter has it has slid. Its
+  // foothold gets the swing noise over this step, so the measurement moves the foot and
+  // not the base (a swing foot's own innovations never reach the gate: its variance is
+  // already huge). The covariance is then rebuilt with the inflated footholds.
+  if (params_.slip_gate_chi2 > 0.0) {
+    bool slipped = false;
+    for (int leg = 0; leg < model::kNumLegs; ++leg) {
+      const Vec3 yi = y.segment<3>(3 * leg);
+      const double d2 = yi.dot(S.block<3, 3>(3 * leg, 3 * leg).ldlt().solve(yi));
+      if (!(d2 > params_.slip_gate_chi2)) continue;
+      const int i = FEET + 3 * leg;
+      P_.block<3, 3>(i, i).diagonal().array() += var(params_.foot_swing_noise_m_sqrts) * dt;
+      ++slips_;
+      slipped = true;
+    }
+    if (slipped) innovation_covariance();
   }
-  S = 0.5 * (S + S.transpose());
   // With S = L L^T and W = L^-1 (P H^T)^T: K = W^T L^-1, dx = K y = W^T (L^-1 y), and
   // P - K (P H^T)^T = P - W^T W, whose lower triangle is enough (P stays symmetric).
   // The forward substitution is written out: Eigen's general triangular solver spends

@@ -16,7 +16,8 @@
 // Prediction: the IMU is the input (Sec. III-B); feet stay where they are with a random
 // walk whose noise is small in contact and huge in swing. Update: for every foot the
 // kinematic measurement s_i = C^T (p_i - r) from the encoders through the forward
-// kinematics (Sec. III-C). Absolute position and yaw are unobservable (Sec. IV): they
+// kinematics (Sec. III-C); a planted foot whose innovation fails the slip gate is taken
+// to slide and re-anchored first. Absolute position and yaw are unobservable (Sec. IV): they
 // drift; roll, pitch, velocity and the biases are observable once the robot moves.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -68,10 +69,13 @@ class StateEstimator {
   const Eigen::Vector3d& foot_position(int leg) const { return feet_[leg]; }
   const Covariance& covariance() const { return P_; }
   const EstimatorParams& params() const { return params_; }
+  // How many times the slip gate (EstimatorParams::slip_gate_chi2) re-anchored a foot
+  // since the last reset.
+  int slips() const { return slips_; }
 
  private:
   void predict(const ImuReading& imu, const std::array<bool, model::kNumLegs>& contact, double dt);
-  void correct(const model::JointVector& q);
+  void correct(const model::JointVector& q, double dt);
   // P <- F P F^T for the prediction's error dynamics (A = C' [f]x dR^T, dR = Exp(w dt)).
   void propagate_covariance(const Eigen::Matrix3d& A, const Eigen::Matrix3d& dR, double dt);
   // Where the foot's ground contact stays while it rolls, relative to the base, base frame.
@@ -90,6 +94,7 @@ class StateEstimator {
   std::array<Eigen::Vector3d, model::kNumLegs> feet_{};
   Eigen::Vector3d last_angular_rate_ = Eigen::Vector3d::Zero();  // gyro reading minus bias, body
   std::array<bool, model::kNumLegs> last_contact_{};             // the previous update's flags
+  int slips_ = 0;                                                // feet the slip gate re-anchored
   Covariance P_ = Covariance::Identity();
 };
 

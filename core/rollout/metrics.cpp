@@ -76,6 +76,7 @@ void MetricsRecorder::record(const Simulation& sim) {
   x.command = sim.command();
   x.estimate = sim.ticked() ? &sim.measurement() : nullptr;
   x.plan = sim.ticked() ? &sim.controller().last().plan : nullptr;
+  x.estimator_slips = sim.estimator_slips();
   x.controller_clamped = sim.actuators().state().controller_clamped;
   x.hardware_limited = sim.actuators().state().hardware_limited;
   record(x);
@@ -159,6 +160,7 @@ void MetricsRecorder::record(const MetricsSample& x) {
     const double dh = heading_of(e.base_orientation.toRotationMatrix()) - heading_of(R);
     m_.estimate_heading_error_rad = std::remainder(dh, 2 * M_PI);
   }
+  m_.estimator_slips = x.estimator_slips;
 
   // Joint effort and limits.
   const auto& model = *model_;

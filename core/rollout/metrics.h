@@ -69,6 +69,7 @@ struct RolloutMetrics {
   double estimate_position_drift_m = 0.0;
   double estimate_height_error_m = 0.0;
   double estimate_heading_error_rad = 0.0;
+  int estimator_slips = 0;   // feet the slip gate re-anchored (estimate/state_estimator.h)
   // Positive mechanical work of all joints / (m g distance travelled): dimensionless.
   double cost_of_transport = 0.0;
   // The friction coefficient the gait needs (biomechanics' "required coefficient of
@@ -109,6 +110,7 @@ struct MetricsSample {
   motion::Command command;
   const control::Measurement* estimate = nullptr;   // the controller's input at a control tick; else null
   const motion::MotionPlan* plan = nullptr;         // the controller's plan at a control tick; else null
+  int estimator_slips = 0;                          // feet the estimator's slip gate re-anchored so far
   std::array<bool, model::kNumJoints> controller_clamped{};   // the actuators' flags of this step
   std::array<bool, model::kNumJoints> hardware_limited{};
 };

@@ -31,6 +31,8 @@ class OnboardSensing {
   control::Measurement measure(const sim::RobotState& s, double dt);
 
   void set_noise(const SensorNoise& noise) { sensor_.set_noise(noise); }
+  // Feet the estimator's slip gate re-anchored since the reset (0 with ideal sensing).
+  int estimator_slips() const { return use_estimator_ ? estimator_.slips() : 0; }
 
  private:
   estimate::EstimatorParams params_;

@@ -73,6 +73,7 @@ class Simulation {
   const sim::RobotState& state() const { return world_.state(); }
   const control::Controller& controller() const { return controller_; }
   const control::Measurement& measurement() const { return measurement_; }
+  int estimator_slips() const { return sensing_.estimator_slips(); }
   // The actuators between the controller and the physics (clamps, delay, lag, limits).
   const actuate::ActuatorModel& actuators() const { return actuators_; }
   // With a gait family: the name of the member the robot runs (the nearer one), else "".

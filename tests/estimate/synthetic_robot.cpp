@@ -1,5 +1,6 @@
 #include "synthetic_robot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -46,16 +47,24 @@ bool SyntheticRobot::in_stance(int leg, double t) const {
   return u - std::floor(u) < m_.duty;
 }
 
+Eigen::Vector3d SyntheticRobot::slid(int leg, double cycle, double t) const {
+  if (leg != m_.slip_leg) return Eigen::Vector3d::Zero();
+  const double t0 = m_.cycle_s * (cycle + kLag[leg]), t1 = t0 + m_.cycle_s * m_.duty;
+  if (m_.slip_start_s < t0 || m_.slip_start_s >= t1) return Eigen::Vector3d::Zero();
+  const double end = std::min(m_.slip_start_s + m_.slip_duration_s, t1);
+  return m_.slip_velocity * std::clamp(std::min(t, end) - m_.slip_start_s, 0.0, end - m_.slip_start_s);
+}
+
 Eigen::Vector3d SyntheticRobot::foot(int leg, double t) const {
   if (!m_.trot) return foothold(leg, 0.0);
   const double u = t / m_.cycle_s - kLag[leg];
   const double n = std::floor(u), phase = u - n;
   // Stance n is planted below the hip at mid-stance, so the legs stay well inside reach.
   auto hold = [&](double cycle) { return foothold(leg, m_.cycle_s * (cycle + kLag[leg] + 0.5 * m_.duty)); };
-  if (phase < m_.duty) return hold(n);
+  if (phase < m_.duty) return hold(n) + slid(leg, n, t);
   const double s = (phase - m_.duty) / (1.0 - m_.duty);
   const double blend = 0.5 - 0.5 * std::cos(kPi * s);
-  Eigen::Vector3d p = (1 - blend) * hold(n) + blend * hold(n + 1);
+  Eigen::Vector3d p = (1 - blend) * (hold(n) + slid(leg, n, t)) + blend * hold(n + 1);
   p.z() += 0.08 * std::sin(kPi * s);
   return p;
 }

@@ -20,6 +20,12 @@ struct Motion {
   double frequency_hz = 1.0;                            // of bob, roll and pitch; sway and yaw at half
   bool trot = false;                                    // false: all four feet stand
   double cycle_s = 0.6, duty = 0.6;                     // of the trot
+  // A slip: the stance of `slip_leg` that is on the ground at slip_start_s slides at
+  // slip_velocity for slip_duration_s (within that stance), and the foot lifts off from
+  // where it slid to. slip_leg < 0: no slip.
+  int slip_leg = -1;
+  double slip_start_s = 0.0, slip_duration_s = 0.0;
+  Eigen::Vector3d slip_velocity = Eigen::Vector3d::Zero();
 };
 
 struct Sample {
@@ -46,6 +52,8 @@ class SyntheticRobot {
   Eigen::Vector3d foot(int leg, double t) const;
   Eigen::Vector3d foothold(int leg, double t) const;   // on the ground below the hip at time t
   bool in_stance(int leg, double t) const;
+  // How far stance `cycle` of `leg` has slid by time t (Motion::slip_leg).
+  Eigen::Vector3d slid(int leg, double cycle, double t) const;
   const model::RobotModel& model_;
   Motion m_;
   double dt_;

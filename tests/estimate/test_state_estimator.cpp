@@ -188,6 +188,64 @@ TEST(StateEstimator, SwingFeetDoNotCorruptTheEstimate) {
   EXPECT_GT(bad.body_velocity_rms_mps, 5 * good.body_velocity_rms_mps);
 }
 
+namespace {
+
+// The trot with LF sliding 12 cm forward in 0.1 s in the middle of a stance (a foot on a
+// slippery plank; LF's stance of cycle 4 runs from 2.4 to 2.76 s).
+Motion trotting_with_a_slip() {
+  Motion m = trotting();
+  m.slip_leg = 0;
+  m.slip_start_s = 2.5;
+  m.slip_duration_s = 0.1;
+  m.slip_velocity = Vector3d(1.2, 0.0, 0.0);
+  return m;
+}
+
+struct SlipRun {
+  RunErrors errors;
+  int slips = 0;                 // the estimator's count of re-anchored feet
+  double position_error_max_m = 0.0;
+  double yaw_error_max_rad = 0.0;
+};
+
+SlipRun run_with_slip_gate(const Motion& motion, double gate_chi2, std::uint64_t seed) {
+  RunOptions o = realistic(4.0, seed);
+  o.filter.slip_gate_chi2 = gate_chi2;
+  SlipRun r;
+  o.observe = [&r](double, const StateEstimator& est, const Sample& s) {
+    const BaseEstimate b = est.estimate();
+    r.slips = est.slips();
+    r.position_error_max_m = std::max(r.position_error_max_m, (b.position - s.pose.translation()).norm());
+    r.yaw_error_max_rad = std::max(r.yaw_error_max_rad, std::abs(rotation_error(b.orientation, s.pose.linear()).z()));
+  };
+  r.errors = run_estimator(starleth(), motion, o);
+  return r;
+}
+
+}  // namespace
+
+TEST(StateEstimator, TheSlipGateKeepsASlidingFootFromDraggingTheBase) {
+  // Read as planted, the sliding foot's 12 cm pull the base along and turn it about the
+  // other stance foot; gated, the foot is re-anchored and the base keeps the IMU's
+  // estimate. The gate must not fire on the feet that do not slide.
+  for (std::uint64_t seed : {3u, 11u}) {
+    const SlipRun off = run_with_slip_gate(trotting_with_a_slip(), 0.0, seed);
+    const SlipRun on = run_with_slip_gate(trotting_with_a_slip(), EstimatorParams{}.slip_gate_chi2, seed);
+    const SlipRun no_slip = run_with_slip_gate(trotting(), EstimatorParams{}.slip_gate_chi2, seed);
+    std::printf("[slip gate, seed %d] off: position error max %.4f m, yaw %.4f rad; on: %.4f m, %.4f rad, %d slips; "
+                "without a slip: %d slips, %.4f m\n",
+                static_cast<int>(seed), off.position_error_max_m, off.yaw_error_max_rad, on.position_error_max_m,
+                on.yaw_error_max_rad, on.slips, no_slip.slips, no_slip.position_error_max_m);
+    EXPECT_EQ(off.slips, 0);
+    EXPECT_GT(off.position_error_max_m, 0.03);
+    EXPECT_GT(on.slips, 0);
+    EXPECT_LT(on.position_error_max_m, off.position_error_max_m / 3);
+    EXPECT_LT(on.yaw_error_max_rad, off.yaw_error_max_rad / 3);
+    EXPECT_LT(on.errors.body_velocity_rms_mps, 0.02);
+    EXPECT_EQ(no_slip.slips, 0);
+  }
+}
+
 TEST(StateEstimator, SameSeedSameEstimate) {
   const RunErrors a = run_estimator(starleth(), trotting(), realistic(2.0, 9));
   const RunErrors b = run_estimator(starleth(), trotting(), realistic(2.0, 9));
