@@ -70,8 +70,9 @@ struct EstimatorParams : param::Visitable<EstimatorParams> {
   // to slide, and its foothold is re-anchored where the kinematics put it (the swing
   // noise over the step) instead of dragging the base along. 0: off. Without it a foot
   // landing alone on a slippery plank at 1.2 m/s read as the base moving 1.5 m sideways
-  // and turning 0.45 rad in 25 ms (docs/results.md, session 22); planted feet stay below
-  // 1 in the shipped gaits, so 16 (p = 0.001) gates only real slips.
+  // and turning 0.45 rad in 25 ms (docs/results.md, session 22). 16 is p = 0.001: in the
+  // shipped gaits' undisturbed 20 s roll-outs it fires at most twice (the pace, the
+  // gallop), and a 1.2 m/s flying trot's planted feet stay below 1.
   double slip_gate_chi2 = 16.0;
   bool operator==(const EstimatorParams&) const = default;
 

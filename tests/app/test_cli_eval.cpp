@@ -82,8 +82,10 @@ TEST(CliEval, TheA1TrotAndBoundRun20SecondsWithoutAFallWithinItsLimits) {
 // The fast gaits (issue 12 item 1) run their item's speed or more once the ramp is over,
 // tracking their command within 10 %, in both engines, in their own gait class, within the
 // robot's limits (20 Nm, 10 rad/s, 180 W): the report names no limit and does not say
-// simulation only.
-static void expect_fast_within_limits(const char* name, double min_speed_mps, const char* gait_class) {
+// simulation only. `ramp_class`, if given, is a class the gait may run before its own while
+// it speeds up from a standstill (a flying trot's first strides have no flight yet).
+static void expect_fast_within_limits(const char* name, double min_speed_mps, const char* gait_class,
+                                      const char* ramp_class = nullptr) {
   for (const char* engine : {"bullet", "mujoco"}) {
     const auto r = run_pronk(std::string("eval --json --engine ") + engine + " --preset " + preset(name));
     if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
@@ -95,7 +97,11 @@ static void expect_fast_within_limits(const char* name, double min_speed_mps, co
     EXPECT_GE(v, min_speed_mps) << at;
     EXPECT_NEAR(v, command, 0.1 * command) << at;
     EXPECT_FALSE(j["simulation_only"].get<bool>()) << at;
-    EXPECT_EQ(j["gait_classes_seen"], nlohmann::json::array({gait_class})) << at;
+    const auto& seen = j["gait_classes_seen"];
+    if (ramp_class != nullptr && seen.size() == 2 && seen[0] == ramp_class)
+      EXPECT_EQ(seen[1], gait_class) << at;
+    else
+      EXPECT_EQ(seen, nlohmann::json::array({gait_class})) << at;
     EXPECT_TRUE(j["limits_exceeded"].empty()) << at << " " << j["limits_exceeded"];
     EXPECT_LE(j["peak_joint_speed_radps"].get<double>(), 10.0) << at;
     EXPECT_LE(j["peak_power_w"].get<double>(), 180.0) << at;
@@ -106,6 +112,11 @@ TEST(CliEval, TheFastTrotRunsAMetrePerSecondWithinTheLimits) { expect_fast_withi
 
 TEST(CliEval, TheFastPronkRunsPointEightMetresPerSecondWithinTheLimits) {
   expect_fast_within_limits("fast_pronk", 0.8, "pronk");
+}
+
+// In MuJoCo its first 2 s (the ramp to 0.7 m/s) have no flight and read as a trot.
+TEST(CliEval, TheFastFlyingTrotRunsOnePointTwoMetresPerSecondWithinTheLimits) {
+  expect_fast_within_limits("fast_flying_trot", 1.2, "flying_trot", "trot");
 }
 
 // With robot-like sensor noise (--noise: 1 cm on the base position) the pronk's feet
@@ -188,7 +199,7 @@ TEST_P(EveryPresetInMujoco, Runs20SecondsWithoutAFall) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryPresetInMujoco,
                          ::testing::Values("stand", "static_walk", "walking_trot", "trot", "running_trot", "flying_trot",
-                                           "pronk", "bound", "pace", "transverse_gallop", "auto", "fast_trot", "fast_pronk", "a1/trot",
+                                           "pronk", "bound", "pace", "transverse_gallop", "auto", "fast_trot", "fast_pronk", "fast_flying_trot", "a1/trot",
                                            "a1/bound"),
                          [](const auto& info) {
                            std::string name = info.param;

@@ -76,7 +76,7 @@ TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                          ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
-                                                              "fast_trot", "fast_pronk", "pace", "running_trot", "flying_trot", "bound",
+                                                              "fast_trot", "fast_pronk", "fast_flying_trot", "pace", "running_trot", "flying_trot", "bound",
                                                               "transverse_gallop", "auto",
                                                               "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
@@ -115,6 +115,9 @@ Placements at_ten_placements(const std::string& scenario, const std::string& nam
 
 // The suite's plank sits at one place; a gait that survives it only there is lucky, not
 // robust. The gaits that pass the suite must cross it at nine or more of ten placements.
+// The fast trot, the bound and the gallop do since the estimator's slip gate (session 22:
+// 8, 8 and 7 of 10 without it), and so does the fast flying trot (2 of 10 without it, for
+// its search's start); the running trot (3 of 10) does not yet.
 class PlankAtManyPlacements : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
@@ -124,7 +127,8 @@ TEST_P(PlankAtManyPlacements, CrossesItAlmostEverywhere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PlankAtManyPlacements,
-                         ::testing::Values("walking_trot", "trot", "static_walk", "pronk", "flying_trot"));
+                         ::testing::Values("walking_trot", "trot", "static_walk", "pronk", "flying_trot", "fast_trot",
+                                           "fast_pronk", "fast_flying_trot", "pace", "bound", "transverse_gallop"));
 
 // The same for the unseen 5 cm step up (issue 12 item 1): the fast gaits climb it wherever
 // their feet meet the riser, in both engines (docs/results.md, sessions 19 and 20): the
