@@ -13,6 +13,8 @@ namespace {
 
 using namespace pronk;
 
+// Arg: the slip gate's chi-square threshold (EstimatorParams::slip_gate_chi2; 0 is off),
+// so the gate's own cost (a 3x3 solve per foot) reads off the pair.
 void BM_StateEstimatorUpdate(benchmark::State& state) {
   const model::RobotModel model = model::RobotModel::load_default();
   model::JointVector q;
@@ -20,7 +22,8 @@ void BM_StateEstimatorUpdate(benchmark::State& state) {
     q.segment<3>(3 * leg) = model.inverse_kinematics(leg, model.leg(leg).hip + Eigen::Vector3d(0, 0, -0.4));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(0, 0, 0.42);
-  const estimate::EstimatorParams params;
+  estimate::EstimatorParams params;
+  params.slip_gate_chi2 = static_cast<double>(state.range(0));
   estimate::ImuModel imu(params, 1);
   estimate::StateEstimator est(model, params);
   est.reset(pose, q);
@@ -37,7 +40,7 @@ void BM_StateEstimatorUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(est.estimate().linear_velocity);
   }
 }
-BENCHMARK(BM_StateEstimatorUpdate);
+BENCHMARK(BM_StateEstimatorUpdate)->Arg(16)->Arg(0);
 
 void BM_ImuModelMeasure(benchmark::State& state) {
   estimate::ImuModel imu(estimate::EstimatorParams{}, 1);

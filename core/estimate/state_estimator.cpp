@@ -203,11 +203,11 @@ void StateEstimator::correct(const model::JointVector& q, double dt) {
   innovation_covariance();
   // The slip gate: a planted foot far from where the filter has it has slid. Its
   // foothold gets the swing noise over this step, so the measurement moves the foot and
-  // not the base (a swing foot's own innovations never reach the gate: its variance is
-  // already huge). The covariance is then rebuilt with the inflated footholds.
+  // not the base. The covariance is then rebuilt with the inflated footholds.
   if (params_.slip_gate_chi2 > 0.0) {
     bool slipped = false;
     for (int leg = 0; leg < model::kNumLegs; ++leg) {
+      if (!last_contact_[leg]) continue;   // in the air: its foothold follows the kinematics anyway
       const Vec3 yi = y.segment<3>(3 * leg);
       const double d2 = yi.dot(S.block<3, 3>(3 * leg, 3 * leg).ldlt().solve(yi));
       if (!(d2 > params_.slip_gate_chi2)) continue;
