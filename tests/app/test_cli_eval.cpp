@@ -119,6 +119,28 @@ TEST(CliEval, TheFastFlyingTrotRunsOnePointTwoMetresPerSecondWithinTheLimits) {
   expect_fast_within_limits("fast_flying_trot", 1.2, "flying_trot", "trot");
 }
 
+// The report counts the feet the state estimator's slip gate re-anchored: none on good
+// ground, many on ice (friction 0.15: the fast flying trot's feet slide at its
+// touch-downs, 100 in 5 s), and none there with the gate off.
+TEST(CliEval, TheReportCountsTheSlipsTheEstimatorGated) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pronk_eval_slips_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto slips = [&](double friction, double gate) {
+    auto p = nlohmann::json::parse(std::ifstream(preset("fast_flying_trot")));
+    p["simulation"]["ground_friction"] = friction;
+    p["simulation"]["sensor"]["slip_gate_chi2"] = gate;
+    const auto file = dir / ("slips_" + std::to_string(friction) + "_" + std::to_string(gate) + ".json");
+    std::ofstream(file) << p.dump();
+    const auto r = run_pronk("eval --json --seconds 5 --preset " + file.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.status == 0 ? nlohmann::json::parse(r.out)["estimator"]["slips"].get<int>() : -1;
+  };
+  EXPECT_EQ(slips(0.8, 16.0), 0);
+  EXPECT_GT(slips(0.15, 16.0), 5);
+  EXPECT_EQ(slips(0.15, 0.0), 0);
+  std::filesystem::remove_all(dir);
+}
+
 // With robot-like sensor noise (--noise: 1 cm on the base position) the pronk's feet
 // targets jittered with the estimate and whipped its joints to 24.7 / 26.3 rad/s (session
 // 20's preset, seed 1); the base position filter (10 ms) keeps them near the other gaits'
