@@ -52,7 +52,7 @@ Eigen::Vector3d SyntheticRobot::slid(int leg, double cycle, double t) const {
   const double t0 = m_.cycle_s * (cycle + kLag[leg]), t1 = t0 + m_.cycle_s * m_.duty;
   if (m_.slip_start_s < t0 || m_.slip_start_s >= t1) return Eigen::Vector3d::Zero();
   const double end = std::min(m_.slip_start_s + m_.slip_duration_s, t1);
-  return m_.slip_velocity * std::clamp(std::min(t, end) - m_.slip_start_s, 0.0, end - m_.slip_start_s);
+  return m_.slip_velocity * std::clamp(t - m_.slip_start_s, 0.0, end - m_.slip_start_s);
 }
 
 Eigen::Vector3d SyntheticRobot::foot(int leg, double t) const {
