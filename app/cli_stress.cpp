@@ -1,4 +1,4 @@
-// `pronk stress --preset P [--json] [--threads K] [--seeds N] [--seconds S]`: the
+// `pronk stress --preset P [--json] [--threads K] [--seeds N] [--seconds S] [--severity K]`: the
 // robustness suite (rollout/stress.h) on one preset: a table of the scenarios, whether
 // each survived, when and why it fell, speed against the command and the lowest base
 // height, and the score (scenarios survived / total).
@@ -28,6 +28,7 @@ struct StressCliOptions {
   int threads = 0;
   int seeds = 5;
   double seconds = 10.0;
+  double severity = 1.0;
   std::vector<std::string> only;
   std::string trace;
   std::string robot;
@@ -36,8 +37,10 @@ struct StressCliOptions {
 
 // `workers` ("3 ranks x 2 threads") only in an MPI job.
 void print_table(const std::string& preset, const rollout::StressReport& r, double seconds, const std::string& workers) {
-  std::printf("preset   %s, %zu scenarios of %.1f s of gait%s\n\n", preset.c_str(), r.entries.size(), seconds,
-              workers.empty() ? "" : (" on " + workers).c_str());
+  char severity[48] = "";
+  if (r.severity != 1.0) std::snprintf(severity, sizeof severity, ", severity %g", r.severity);
+  std::printf("preset   %s, %zu scenarios of %.1f s of gait%s%s\n\n", preset.c_str(), r.entries.size(), seconds,
+              severity, workers.empty() ? "" : (" on " + workers).c_str());
   std::printf("%-20s %-9s %9s %10s %10s %9s  %s\n", "scenario", "result", "fell at", "speed", "command", "min z",
               "reason");
   for (const auto& e : r.entries) {
@@ -81,7 +84,7 @@ int run_stress_cli(const StressCliOptions& o) {
     std::fprintf(stderr, "pronk stress: %s\n", e.what());
     return 1;
   }
-  const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only, farm.get()};
+  const rollout::StressOptions options{o.seconds, o.seeds, o.threads, o.only, farm.get(), o.severity};
   std::vector<rollout::Scenario> scenarios;
   std::optional<model::RobotModel> loaded;
   try {
@@ -127,6 +130,9 @@ void add_stress_command(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "Threads for the scenarios (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--seeds", opt->seeds, "Sensor-noise seeds, one scenario each (default 5)");
   cmd->add_option("--seconds", opt->seconds, "Seconds of gait per scenario (default 10)");
+  cmd->add_option("--severity", opt->severity,
+                  "Scale the suite: pushes, steps, payload, sensor noise and extra delay times S, the low and plank "
+                  "frictions divided by S (default 1; 0.1-5)");
   cmd->add_option("--only", opt->only, "Run only these scenarios (names as in the table; repeat or comma-separate)")
       ->delimiter(',');
   add_robot_option(cmd, opt->robot);

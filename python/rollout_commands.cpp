@@ -52,11 +52,11 @@ py::tuple rollout(const py::handle& preset_or_path, double seconds, const std::s
 }
 
 py::object stress(const py::handle& preset_or_path, double seconds, int seeds, int threads,
-                  const std::vector<std::string>& only, const std::string& robot) {
+                  const std::vector<std::string>& only, const std::string& robot, double severity) {
   const PresetObject p = as_preset(preset_or_path);
   p.validate();
   const model::RobotModel model = robot_of(p, robot);
-  const rollout::StressOptions options{seconds, seeds, threads, only, nullptr};
+  const rollout::StressOptions options{seconds, seeds, threads, only, nullptr, severity};
   command::check_stress_options(options);
   command::stress_scenarios(p.preset.setup(), options, model.figures());   // an unknown --only name, before any roll-out
   rollout::StressReport r;
@@ -78,6 +78,7 @@ void register_rollout_commands(py::module_& m) {
         "per control tick, the columns of `pronk eval --trace` (docs/telemetry.md) at full precision.");
   m.def("stress", &stress, py::arg("preset"), py::kw_only(), py::arg("seconds") = 10.0, py::arg("seeds") = 5,
         py::arg("threads") = 0, py::arg("only") = std::vector<std::string>{}, py::arg("robot") = "",
+        py::arg("severity") = 1.0,
         "The robustness suite, as `pronk stress`: returns the `pronk stress --json` document as a dict.");
 }
 

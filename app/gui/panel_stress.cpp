@@ -57,6 +57,13 @@ void GuiApp::draw_stress_panel() {
   const double sec_lo = 0.5, sec_hi = 60.0;
   ImGui::DragScalar("s of gait per roll-out", ImGuiDataType_Double, &stress_options_.seconds, 0.05f, &sec_lo, &sec_hi,
                     "%.1f", ImGuiSliderFlags_AlwaysClamp);
+  const double sev_lo = rollout::kSeverityMin, sev_hi = rollout::kSeverityMax;
+  ImGui::DragScalar("severity", ImGuiDataType_Double, &stress_options_.severity, 0.01f, &sev_lo, &sev_hi, "%.2f",
+                    ImGuiSliderFlags_AlwaysClamp);
+  note("stress.severity");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("how hard the suite is: pushes, steps, payload, sensor noise and extra delay times this, the "
+                      "low and plank frictions divided by it (1: the suite the gaits are held to)");
   ImGui::InputInt("noise seeds", &stress_options_.noise_seeds);
   stress_options_.noise_seeds = std::clamp(stress_options_.noise_seeds, 0, 20);
   const int max_threads = int(std::max(1u, std::thread::hardware_concurrency()));
@@ -89,7 +96,10 @@ void GuiApp::draw_stress_panel() {
   note("stress.score");
   note_text("stress.score", score);
   ImGui::SameLine();
-  ImGui::TextDisabled("(%.1f s of gait each)", s.options.seconds);
+  if (r.severity == 1.0)
+    ImGui::TextDisabled("(%.1f s of gait each)", s.options.seconds);
+  else
+    ImGui::TextDisabled("(%.1f s of gait each, severity %.2f)", s.options.seconds, r.severity);
   // The run is of a copy: edits since then are not in it.
   if (!(s.setup == setup_)) ImGui::TextDisabled("the parameters changed since this run");
 

@@ -15,6 +15,11 @@ void check_stress_options(const rollout::StressOptions& o) {
     std::snprintf(buf, sizeof buf, "--seeds is %d, expected a count in [0, 1000]", o.noise_seeds);
     throw CommandError(buf);
   }
+  if (!(o.severity >= rollout::kSeverityMin && o.severity <= rollout::kSeverityMax)) {
+    std::snprintf(buf, sizeof buf, "--severity is %g, expected a factor in [%g, %g]", o.severity, rollout::kSeverityMin,
+                  rollout::kSeverityMax);
+    throw CommandError(buf);
+  }
 }
 
 std::vector<rollout::Scenario> stress_scenarios(const rollout::Setup& setup, const rollout::StressOptions& options,
@@ -30,6 +35,7 @@ nlohmann::ordered_json stress_json(const std::string& preset, const rollout::Str
   using J = nlohmann::ordered_json;
   J j;
   j["preset"] = preset;
+  j["severity"] = r.severity;
   j["score"] = r.score;
   j["survived"] = r.survived();
   j["total"] = r.entries.size();

@@ -11,7 +11,8 @@
 
 namespace pronk::command {
 
-// Throws CommandError for seconds outside [1, 600] or seeds outside [0, 1000].
+// Throws CommandError for seconds outside [1, 600], seeds outside [0, 1000] or a severity
+// outside [0.1, 5].
 void check_stress_options(const rollout::StressOptions& options);
 
 // The suite's scenarios after options.only; throws CommandError ("--only: ...") for an

@@ -19,7 +19,15 @@ std::string size_text(double x) {
 
 }  // namespace
 
-std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o, const model::RobotFigures& fig) {
+std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o, const model::RobotFigures& robot) {
+  if (!(o.severity >= kSeverityMin && o.severity <= kSeverityMax))
+    throw std::invalid_argument("the severity " + size_text(o.severity) + " is outside [" + size_text(kSeverityMin) +
+                                ", " + size_text(kSeverityMax) + "]");
+  const double k = o.severity;
+  model::RobotFigures fig = robot;
+  fig.push_force_n *= k;
+  fig.step_height_m *= k;
+  fig.payload_kg *= k;
   const double kPushForceN = fig.push_force_n;
   std::vector<Scenario> out;
   out.push_back({.name = "nominal"});
@@ -47,18 +55,29 @@ std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& o, c
   out.push_back({.name = "step_up_" + step, .terrain = TerrainKind::StepUp, .terrain_height_m = fig.step_height_m});
   out.push_back({.name = "step_down_" + step, .terrain = TerrainKind::StepDown, .terrain_height_m = fig.step_height_m});
   out.push_back({.name = "slippery_plank", .terrain = TerrainKind::Plank, .terrain_height_m = 0.01,
-                 .plank_friction = 0.2, .plank_depth_m = 0.4});
-  out.push_back({.name = "low_friction_0.4", .ground_friction = 0.4});
+                 .plank_friction = 0.2 / k, .plank_depth_m = 0.4});
+  out.push_back({.name = "low_friction_" + size_text(0.4 / k), .ground_friction = 0.4 / k});
   out.push_back({.name = "payload_" + size_text(fig.payload_kg) + "kg", .payload_kg = fig.payload_kg,
                  .payload_offset_m = fig.payload_offset_m});
   for (int seed = 1; seed <= o.noise_seeds; ++seed)
-    out.push_back({.name = "noise_seed_" + std::to_string(seed), .sensor_noise = true,
+    out.push_back({.name = "noise_seed_" + std::to_string(seed), .sensor_noise = true, .noise_scale = k,
                    .noise_seed = static_cast<double>(seed)});
-  out.push_back({.name = "extra_delay_1_tick", .extra_delay_s = 1.0 / setup.control.control_rate_hz});
+  out.push_back({.name = "extra_delay_" + size_text(k) + "_tick", .extra_delay_s = k / setup.control.control_rate_hz});
   if (o.only.empty()) return out;
+  // A harder suite's sized scenarios keep answering to their names at severity 1 too
+  // (`--only step_up_5cm --severity 2` runs step_up_10cm): same order, same count.
+  std::vector<std::string> plain_names;
+  if (k != 1.0) {
+    StressOptions plain = o;
+    plain.only.clear();
+    plain.severity = 1.0;
+    for (const auto& sc : stress_suite(setup, plain, robot)) plain_names.push_back(sc.name);
+  }
   std::vector<Scenario> chosen;
   for (const auto& name : o.only) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const Scenario& sc) { return sc.name == name; });
+    auto it = std::find_if(out.begin(), out.end(), [&](const Scenario& sc) {
+      return sc.name == name || (!plain_names.empty() && plain_names[&sc - out.data()] == name);
+    });
     if (it == out.end()) {
       std::string names;
       for (const auto& sc : out) names += (names.empty() ? "" : ", ") + sc.name;
@@ -88,6 +107,7 @@ StressReport run_stress(const model::RobotModel& model, const Setup& setup, cons
   const RolloutBatch batch{&model, &setups, &scenarios, o.seconds};
   const auto results = o.runner ? o.runner->run(batch, control) : run_batch_locally(batch, o.threads, control);
   StressReport r;
+  r.severity = o.severity;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const auto& m = results[i].metrics;
     StressEntry e;

@@ -34,11 +34,20 @@ struct StressOptions {
   // Where the roll-outs run: null, this process's `threads`; else that runner (the ranks
   // of an MPI job), with the same results.
   BatchRunner* runner = nullptr;
+  // How hard the suite is, to find a gait's margin beyond the sizes it was tuned for:
+  // the pushes, steps, payload, sensor noise and extra delay are multiplied by it, the
+  // low and plank frictions divided by it. 1 is the suite above; it lies in
+  // [kSeverityMin, kSeverityMax].
+  double severity = 1.0;
 };
 
+inline constexpr double kSeverityMin = 0.1, kSeverityMax = 5.0;
+
 // The suite's scenarios, in order, after StressOptions::only. The pushes, steps and payload
-// are the robot's (model::RobotFigures: StarlETH's 60 N, 5 cm, 3 kg by default); their
-// names say their size ("step_up_5cm", "payload_3kg").
+// are the robot's (model::RobotFigures: StarlETH's 60 N, 5 cm, 3 kg by default), times the
+// severity; the names of the sized ones say their size ("step_up_5cm", "payload_3kg",
+// "low_friction_0.4", "extra_delay_1_tick"; at severity 2 "step_up_10cm", ...,
+// "low_friction_0.2", "extra_delay_2_tick"). StressOptions::only takes either name.
 std::vector<Scenario> stress_suite(const Setup& setup, const StressOptions& options,
                                    const model::RobotFigures& figures = {});
 
@@ -69,6 +78,7 @@ struct StressEntry {
 
 struct StressReport {
   std::vector<StressEntry> entries;
+  double severity = 1.0;    // StressOptions::severity
   double score = 0.0;       // survived / total
   int survived() const;
 };

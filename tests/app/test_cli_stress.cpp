@@ -2,6 +2,7 @@
 // the shipped presets that pass it in full (docs/results.md lists the others' scores).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -43,6 +44,29 @@ TEST(CliStress, TableEndsWithTheScore) {
   EXPECT_NE(r.out.find("score    16 / 16 = 1.000"), std::string::npos) << r.out;
 }
 
+// A harder suite finds a gait's margin: the walking trot climbs the unseen 5 cm step but
+// not one three times as high (15 cm: its knee hits the riser), and --only still takes
+// the step by its severity-1 name; the report says how hard the suite was.
+TEST(CliStress, TheSeverityFindsTheMarginOfAGait) {
+  auto step = [](double severity) {
+    char arg[64];
+    std::snprintf(arg, sizeof arg, " --severity %g", severity);
+    const auto r = run_pronk("stress --json --seconds 8 --only step_up_5cm --preset " + preset("walking_trot") + arg);
+    EXPECT_EQ(r.status, 0) << r.err;
+    if (r.status != 0) return true;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_DOUBLE_EQ(j.at("severity").get<double>(), severity);
+    return j.at("scenarios").at(0).at("survived").get<bool>();
+  };
+  EXPECT_TRUE(step(1.0));
+  EXPECT_FALSE(step(3.0));
+  const auto r = run_pronk("stress --seconds 2 --seeds 1 --severity 2 --preset " + preset("stand"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("severity 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("step_up_10cm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("low_friction_0.2"), std::string::npos) << r.out;
+}
+
 TEST(CliStress, BadInputIsOneClearError) {
   auto r = run_pronk("stress --preset /nonexistent.json");
   EXPECT_EQ(r.status, 1);
@@ -50,6 +74,9 @@ TEST(CliStress, BadInputIsOneClearError) {
   r = run_pronk("stress --preset " + preset("trot") + " --seconds 0");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--seconds"), std::string::npos) << r.err;
+  r = run_pronk("stress --preset " + preset("trot") + " --severity 0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--severity is 0, expected a factor in [0.1, 5]"), std::string::npos) << r.err;
   // A negative thread count is a usage error at once, not a run on the default.
   r = run_pronk("stress --preset " + preset("trot") + " --threads -5");
   EXPECT_EQ(r.status, 2);

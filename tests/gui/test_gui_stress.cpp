@@ -4,10 +4,13 @@
 // ends a run early, with no table of made-up results.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "gui/keys.h"
 #include "headless_gui.h"
 #include "model/robot_model.h"
 #include "rollout/stress.h"
@@ -127,6 +130,43 @@ TEST_F(GuiStress, CancelEndsARunBetweenRollOuts) {
   const auto progress = app().item_text("stress.progress");
   ASSERT_TRUE(progress);
   EXPECT_EQ(progress->rfind("cancelled: ", 0), 0u) << *progress;
+}
+
+// The severity field, typed into through the real UI (Ctrl+click, "2", Enter), makes the
+// next run the harder suite: its 10 cm steps and its friction of 0.2 are in the report.
+TEST_F(GuiStress, TheSeverityFieldMakesTheNextRunHarder) {
+  open("stand");
+  if (HasFatalFailure()) return;
+  app().stress_options().seconds = 1.0;
+  app().stress_options().noise_seeds = 0;
+  const auto field = app().item_centre("stress.severity");
+  ASSERT_TRUE(field);
+  gui_->move_mouse(*field);
+  gui_->key(gui::keys::kLeftControl, true);
+  gui_->mouse_button(0, true);
+  gui_->mouse_button(0, false);
+  gui_->key(gui::keys::kLeftControl, false);
+  gui_->type("2");
+  gui_->key(gui::keys::kEnter, true);
+  gui_->key(gui::keys::kEnter, false);
+  gui_->frames_until_input_taken();
+  gui_->frame();
+  EXPECT_DOUBLE_EQ(app().stress_options().severity, 2.0);
+  gui_->click(*app().item_centre("stress.start"));
+  const auto t0 = Clock::now();
+  while (app().stress_snapshot().state == gui::RunState::Running) {
+    gui_->frame();
+    ASSERT_LT(since(t0), 60.0) << "the stress run did not finish";
+  }
+  gui_->frame();
+  const gui::StressSnapshot& snap = app().stress_snapshot();
+  ASSERT_TRUE(snap.report) << snap.error;
+  EXPECT_DOUBLE_EQ(snap.report->severity, 2.0);
+  std::vector<std::string> names;
+  for (const auto& e : snap.report->entries) names.push_back(e.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "step_up_10cm"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "low_friction_0.2"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "step_up_5cm"), names.end());
 }
 
 }  // namespace

@@ -17,6 +17,17 @@ def test_stress_is_pronk_stresss(pronk):
     assert report["total"] == 2
 
 
+def test_severity_is_the_clis(pronk):
+    preset = str(PRESETS / "stand.json")
+    report = pronk.stress(preset, seconds=1.0, seeds=0, only=["step_up_5cm", "payload_3kg"], severity=2, threads=2)
+    rc, out, err = run_cli("stress", "--preset", preset, "--seconds", 1.0, "--seeds", 0, "--only",
+                           "step_up_5cm,payload_3kg", "--severity", 2, "--threads", 2, "--json")
+    assert rc == 0, err
+    assert report == json.loads(out)
+    assert report["severity"] == 2
+    assert [s["name"] for s in report["scenarios"]] == ["step_up_10cm", "payload_6kg"]
+
+
 def test_errors_are_the_clis(pronk):
     preset = str(PRESETS / "walking_trot.json")
     with pytest.raises(pronk.Error) as raised:
@@ -25,3 +36,6 @@ def test_errors_are_the_clis(pronk):
     with pytest.raises(pronk.Error) as raised:
         pronk.stress(preset, seconds=0.5)
     assert str(raised.value) == cli_error("stress", "--preset", preset, "--seconds", 0.5)
+    with pytest.raises(pronk.Error) as raised:
+        pronk.stress(preset, severity=9)
+    assert str(raised.value) == cli_error("stress", "--preset", preset, "--severity", 9)

@@ -3,6 +3,8 @@
 // met, and a disturbance strong enough to make a robot fall (so the suite can fail).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <stop_token>
 #include <vector>
@@ -43,6 +45,52 @@ TEST(StressSuite, HasTheDocumentedScenarios) {
   EXPECT_DOUBLE_EQ(suite[1].pushes[0].duration_s, 0.2);
   EXPECT_LT(suite[1].pushes[0].force_heading_n.x(), 0.0);   // from the front
   EXPECT_DOUBLE_EQ(suite.back().extra_delay_s, 0.0025);
+}
+
+// --severity: every sized scenario grows (or the frictions shrink) by the factor and its
+// name says the new size; at 1 the suite is the default one, number for number.
+TEST(StressSuite, TheSeverityScalesEverySizedScenario) {
+  rollout::StressOptions o{10.0, 1, 1};
+  const auto plain = rollout::stress_suite(walking_trot(), o);
+  o.severity = 1.0;
+  const auto same = rollout::stress_suite(walking_trot(), o);
+  o.severity = 2.0;
+  const auto hard = rollout::stress_suite(walking_trot(), o);
+  ASSERT_EQ(plain.size(), hard.size());
+  ASSERT_EQ(plain.size(), same.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(same[i].name, plain[i].name);
+    EXPECT_EQ(same[i].terrain_height_m, plain[i].terrain_height_m);
+    EXPECT_EQ(same[i].plank_friction, plain[i].plank_friction);
+    EXPECT_EQ(same[i].ground_friction, plain[i].ground_friction);
+    EXPECT_EQ(same[i].payload_kg, plain[i].payload_kg);
+    EXPECT_EQ(same[i].noise_scale, plain[i].noise_scale);
+    EXPECT_EQ(same[i].extra_delay_s, plain[i].extra_delay_s);
+  }
+  const auto find = [&hard](const std::string& name) -> const rollout::Scenario& {
+    const auto it = std::find_if(hard.begin(), hard.end(), [&](const auto& s) { return s.name == name; });
+    EXPECT_NE(it, hard.end()) << name;
+    return it == hard.end() ? hard.front() : *it;
+  };
+  EXPECT_DOUBLE_EQ(find("push_left_late").pushes.at(0).force_heading_n.norm(), 120.0);
+  EXPECT_DOUBLE_EQ(find("step_up_10cm").terrain_height_m, 0.10);
+  EXPECT_DOUBLE_EQ(find("step_down_10cm").terrain_height_m, 0.10);
+  EXPECT_DOUBLE_EQ(find("slippery_plank").plank_friction, 0.1);
+  EXPECT_DOUBLE_EQ(*find("low_friction_0.2").ground_friction, 0.2);
+  EXPECT_DOUBLE_EQ(find("payload_6kg").payload_kg, 6.0);
+  EXPECT_DOUBLE_EQ(find("noise_seed_1").noise_scale, 2.0);
+  EXPECT_DOUBLE_EQ(find("extra_delay_2_tick").extra_delay_s, 0.005);
+  // --only takes a scaled scenario by either name.
+  o.only = {"step_up_5cm", "low_friction_0.2"};
+  const auto picked = rollout::stress_suite(walking_trot(), o);
+  ASSERT_EQ(picked.size(), 2u);
+  EXPECT_EQ(picked[0].name, "step_up_10cm");
+  EXPECT_EQ(picked[1].name, "low_friction_0.2");
+  o.only.clear();
+  for (double bad : {0.05, 5.5, std::nan("")}) {
+    o.severity = bad;
+    EXPECT_THROW(rollout::stress_suite(walking_trot(), o), std::invalid_argument) << bad;
+  }
 }
 
 TEST(StressSuite, SameReportOnOneAndTwoThreads) {
