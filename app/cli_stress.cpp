@@ -1,4 +1,4 @@
-// `pronk stress --preset P [--json] [--threads K] [--seeds N] [--seconds S] [--severity K]`: the
+// `pronk stress --preset P [--json] [--threads K] [--seeds N] [--seconds S] [--severity F]`: the
 // robustness suite (rollout/stress.h) on one preset: a table of the scenarios, whether
 // each survived, when and why it fell, speed against the command and the lowest base
 // height, and the score (scenarios survived / total).
