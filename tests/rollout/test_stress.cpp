@@ -48,24 +48,35 @@ TEST(StressSuite, HasTheDocumentedScenarios) {
 }
 
 // --severity: every sized scenario grows (or the frictions shrink) by the factor and its
-// name says the new size; at 1 the suite is the default one, number for number.
+// name says the new size; the default (1) is HasTheDocumentedScenarios' suite.
 TEST(StressSuite, TheSeverityScalesEverySizedScenario) {
   rollout::StressOptions o{10.0, 1, 1};
   const auto plain = rollout::stress_suite(walking_trot(), o);
-  o.severity = 1.0;
-  const auto same = rollout::stress_suite(walking_trot(), o);
   o.severity = 2.0;
   const auto hard = rollout::stress_suite(walking_trot(), o);
   ASSERT_EQ(plain.size(), hard.size());
-  ASSERT_EQ(plain.size(), same.size());
+  // Scenario by scenario, in the same order: every size doubled, every friction halved,
+  // the timing and the kind of disturbance unchanged.
   for (std::size_t i = 0; i < plain.size(); ++i) {
-    EXPECT_EQ(same[i].name, plain[i].name);
-    EXPECT_EQ(same[i].terrain_height_m, plain[i].terrain_height_m);
-    EXPECT_EQ(same[i].plank_friction, plain[i].plank_friction);
-    EXPECT_EQ(same[i].ground_friction, plain[i].ground_friction);
-    EXPECT_EQ(same[i].payload_kg, plain[i].payload_kg);
-    EXPECT_EQ(same[i].noise_scale, plain[i].noise_scale);
-    EXPECT_EQ(same[i].extra_delay_s, plain[i].extra_delay_s);
+    const rollout::Scenario &a = plain[i], &b = hard[i];
+    EXPECT_EQ(b.terrain, a.terrain) << a.name;
+    if (a.terrain == rollout::TerrainKind::StepUp || a.terrain == rollout::TerrainKind::StepDown)
+      EXPECT_DOUBLE_EQ(b.terrain_height_m, 2.0 * a.terrain_height_m) << a.name;
+    if (a.terrain == rollout::TerrainKind::Plank) {
+      EXPECT_DOUBLE_EQ(b.terrain_height_m, a.terrain_height_m) << a.name;   // the plank's thickness stays
+      EXPECT_DOUBLE_EQ(b.plank_friction, a.plank_friction / 2.0) << a.name;
+    }
+    ASSERT_EQ(b.ground_friction.has_value(), a.ground_friction.has_value()) << a.name;
+    if (a.ground_friction) EXPECT_DOUBLE_EQ(*b.ground_friction, *a.ground_friction / 2.0) << a.name;
+    EXPECT_DOUBLE_EQ(b.payload_kg, 2.0 * a.payload_kg) << a.name;
+    EXPECT_EQ(b.sensor_noise, a.sensor_noise) << a.name;
+    if (a.sensor_noise) EXPECT_DOUBLE_EQ(b.noise_scale, 2.0 * a.noise_scale) << a.name;
+    EXPECT_DOUBLE_EQ(b.extra_delay_s, 2.0 * a.extra_delay_s) << a.name;
+    ASSERT_EQ(b.pushes.size(), a.pushes.size()) << a.name;
+    for (std::size_t k = 0; k < a.pushes.size(); ++k) {
+      EXPECT_DOUBLE_EQ(b.pushes[k].start_gait_s, a.pushes[k].start_gait_s) << a.name;
+      EXPECT_TRUE(b.pushes[k].force_heading_n.isApprox(2.0 * a.pushes[k].force_heading_n)) << a.name;
+    }
   }
   const auto find = [&hard](const std::string& name) -> const rollout::Scenario& {
     const auto it = std::find_if(hard.begin(), hard.end(), [&](const auto& s) { return s.name == name; });
