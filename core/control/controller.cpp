@@ -1,6 +1,7 @@
 #include "control/controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "motion/leg_geometry.h"
@@ -24,6 +25,18 @@ motion::MeasuredState motion_input(const Measurement& m, const std::array<model:
   return s;
 }
 
+// Half the robot's weight as the integral's largest force, at half the hips' spacing
+// for its torques (control/load_integral.h).
+LoadIntegralLimits load_limits(const model::RobotModel& model) {
+  double half_length = 0.0, half_width = 0.0;
+  for (int leg = 0; leg < 4; ++leg) {
+    half_length = std::max(half_length, std::abs(model.leg(leg).hip.x()));
+    half_width = std::max(half_width, std::abs(model.leg(leg).hip.y()));
+  }
+  const double force = 0.5 * model.total_mass() * kGravity.norm();
+  return {force, force * half_width, force * half_length};
+}
+
 ControllerParams checked(const ControllerParams& p) {
   const auto errors = p.validate();
   if (!errors.empty()) throw std::invalid_argument(param::join_messages(errors));
@@ -44,6 +57,7 @@ Controller::Controller(const model::RobotModel& model, const gait::ApsParams& ga
       params_(checked(params)),
       motion_(gait, motion, motion::LegGeometry::from_model(model)),
       contact_(params.contact),
+      load_limits_(load_limits(model)),
       solver_(make_force_solver(solver)) {}
 
 void Controller::reset() {
@@ -52,6 +66,7 @@ void Controller::reset() {
   joined_.fill(false);
   slippery_left_s_ = 0.0;
   position_filter_.reset();
+  load_integral_.reset();
   tick_ = {};
 }
 
@@ -129,7 +144,13 @@ const JointCommand& Controller::update(double dt, const Measurement& sensed, con
   BodyMotion measured{m.base_position, m.base_orientation, m.base_linear_velocity, m.base_angular_velocity};
   const Eigen::Vector3d base_com = m.base_position + R * model_.base().com;
   const Eigen::Vector3d com_offset = R * (model_.com(frames) - model_.base().com);
-  tick_.wrench = virtual_model(params_.vmc, desired, measured, model_.total_mass(), kGravity, com_offset);
+  int supporting = 0;
+  for (const auto& c : tick_.contact) supporting += c.role == LegRole::Support;
+  tick_.load_integral =
+      load_integral_.update(posture_error(desired, measured), dt, motion_.gait().cycle_fore_s, supporting,
+                            params_.vmc, load_limits_);
+  tick_.wrench =
+      virtual_model(params_.vmc, desired, measured, model_.total_mass(), kGravity, com_offset, tick_.load_integral);
 
   // Force distribution over the support legs.
   const ForceDistributionParams& fp = params_.force;

@@ -16,6 +16,7 @@
 #include "control/controller_params.h"
 #include "control/force_distribution.h"
 #include "control/joint_command.h"
+#include "control/load_integral.h"
 #include "control/position_filter.h"
 #include "gait/aps.h"
 #include "gait/transition_follower.h"
@@ -41,6 +42,7 @@ struct ControlTick {
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();
   motion::MotionPlan plan;
   BodyWrench wrench;                                   // desired (virtual model)
+  PostureError load_integral;                          // what the ki gains multiplied
   ForceDistributionResult forces;                      // of the support legs, in order
   std::array<LegContactState, 4> contact{};
   std::array<Eigen::Vector3d, 4> foot_force = {};      // desired ground reaction per leg (world)
@@ -93,6 +95,8 @@ class Controller {
   std::array<bool, 4> joined_{};
   double slippery_left_s_ = 0.0;   // time the feet still plan with the slippery cone
   PositionFilter position_filter_;
+  LoadIntegral load_integral_;
+  LoadIntegralLimits load_limits_;  // from the robot's weight and hip spacing
   Measurement filtered_;           // the tick's measurement with the filtered base position
   std::shared_ptr<const ForceDistributionSolver> solver_;
   ControlTick tick_;

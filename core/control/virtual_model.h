@@ -27,6 +27,17 @@ struct VirtualModelGains : param::Visitable<VirtualModelGains> {
   AxisGains roll{400.0, 6.0, 0.0};
   AxisGains pitch{200.0, 9.0, 0.0};
   AxisGains yaw{0.0, 100.0, 0.0};
+  // Integral action on the height, roll and pitch errors [N/(m s)], [Nm/(rad s)]: an
+  // unknown load (a payload, a tool, a heavier battery) sinks and tilts the body under the
+  // PD gains alone, and a sunk body bends its knees until they reach their torque limit.
+  // It integrates the error averaged over a gait cycle beyond a band: a dynamic gait
+  // tuned with its body some centimetres below the planned height (the flying trot's
+  // 4.5 cm) keeps that height, and only a load beyond it is integrated away. Held while
+  // fewer than two feet support the body, and bounded (control/load_integral.h).
+  // 0 turns it off.
+  double ki_vertical = 0.0, ki_roll = 0.0, ki_pitch = 0.0;
+  double integral_band_m = 0.0;     // of the height error
+  double integral_band_rad = 0.0;   // of the roll and pitch errors
   bool operator==(const VirtualModelGains&) const = default;
 
   // Every gain as "kp_heading", "kd_pitch", "kff_yaw", ... (see param/scalar.h).
@@ -55,6 +66,11 @@ struct VirtualModelGains : param::Visitable<VirtualModelGains> {
       f(std::string_view(kff_names[i]), axes[i].gains->kff,
         param::Range{0.0, param::kInf, false, false, 0.0, 200.0});
     }
+    f(std::string_view("ki_vertical"), s.ki_vertical, param::Range{0.0, param::kInf, false, false, 0.0, 3000.0});
+    f(std::string_view("ki_roll"), s.ki_roll, param::Range{0.0, param::kInf, false, false, 0.0, 1500.0});
+    f(std::string_view("ki_pitch"), s.ki_pitch, param::Range{0.0, param::kInf, false, false, 0.0, 1500.0});
+    f(std::string_view("integral_band_m"), s.integral_band_m, param::Range{0.0, 1.0, false, false, 0.0, 0.1});
+    f(std::string_view("integral_band_rad"), s.integral_band_rad, param::Range{0.0, 1.0, false, false, 0.0, 0.2});
   }
 };
 
@@ -75,11 +91,20 @@ struct BodyWrench {
 // stays the walking direction whatever the body's roll and pitch.
 Eigen::Matrix3d heading_frame(const Eigen::Quaterniond& orientation);
 
+// The errors the integral action integrates, in the heading frame: height [m], roll and
+// pitch [rad] (desired minus measured).
+struct PostureError {
+  double height = 0.0, roll = 0.0, pitch = 0.0;
+};
+PostureError posture_error(const BodyMotion& desired, const BodyMotion& measured);
+
 // Desired wrench on the body. `com_offset` is the whole robot's CoM minus the base CoM
 // (world frame), so that gravity compensation also covers the torque of the legs'
 // weight about the base CoM, which is where the force distribution takes moments.
+// `integral` is the time integral of posture_error (LoadIntegral), times the ki gains.
 BodyWrench virtual_model(const VirtualModelGains& gains, const BodyMotion& desired, const BodyMotion& measured,
                          double total_mass_kg, const Eigen::Vector3d& gravity,
-                         const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
+                         const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero(),
+                         const PostureError& integral = {});
 
 }  // namespace pronk::control

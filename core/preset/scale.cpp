@@ -87,9 +87,12 @@ double scale_factor(std::string_view n, const RobotScales& s) {
   // Gains keep the loop's frequency in the robot's time units and its damping ratio:
   // stiffness ~ inertia / T^2, damping ~ inertia / T.
   if (starts(n, "control.vmc.")) {
+    if (n == "control.vmc.integral_band_m") return L;
+    if (n == "control.vmc.integral_band_rad") return 1.0;
     const int axis = axis_of(n);
     const double inertia = axis >= 0 ? s.body_inertia[axis] : M;
     if (has(n, ".kp_")) return inertia / (T * T);
+    if (has(n, ".ki_")) return inertia / (T * T * T);   // kp over an integral time
     return inertia / T;   // kd, kff
   }
   if (starts(n, "control.legs.kp_")) return s.leg_inertia / (T * T);

@@ -47,6 +47,8 @@ TraceRecorder::TraceRecorder() {
     add_xyz(c, w + "_base_angvel", "radps");
   }
   add_xyz(c, "acted_base_pos", "m");   // est_base_pos through the controller's position filter
+  // What the virtual model's integral action adds (control/load_integral.h).
+  c.insert(c.end(), {"load_integral_force_n", "load_integral_roll_nm", "load_integral_pitch_nm"});
   for (const char* leg : kLegs)
     for (const char* j : kJointNames) {
       const std::string n = std::string(leg) + "_" + j;
@@ -82,6 +84,9 @@ void TraceRecorder::record(const Simulation& sim) {
   add3(s.base_pose.translation()); add3(rpy(s.base_orientation)); add3(s.base_linear_velocity);
   add3(s.base_angular_velocity);
   add3(tick.base_position);
+  const auto& vmc = sim.controller().params().vmc;
+  v.insert(v.end(), {vmc.ki_vertical * tick.load_integral.height, vmc.ki_roll * tick.load_integral.roll,
+                     vmc.ki_pitch * tick.load_integral.pitch});
   const auto& act = sim.actuators().state();
   for (int i = 0; i < model::kNumJoints; ++i)
     v.insert(v.end(), {s.q[i], s.dq[i], act.desired[i], act.applied[i], act.applied[i] * s.dq[i]});

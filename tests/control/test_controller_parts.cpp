@@ -7,6 +7,7 @@
 #include "control/contact_state.h"
 #include "control/controller_params.h"
 #include "control/leg_control.h"
+#include "control/load_integral.h"
 #include "control/position_filter.h"
 #include "control/virtual_model.h"
 #include "model/robot_model.h"
@@ -142,6 +143,95 @@ TEST(ControllerParams, ValidationNamesTheField) {
 
 // The filter passes a ramp through without lag (it predicts with the velocity), takes
 // most of a white jitter out, and with tau 0 is no filter at all.
+// The ki gains multiply the integral they are given: more lift for a body that has sat
+// below its target, a restoring roll and pitch torque for a lasting tilt.
+TEST(VirtualModel, TheIntegralAddsLiftAndTorqueAlongTheHeadingFrame) {
+  VirtualModelGains g;
+  g.ki_vertical = 500;
+  g.ki_roll = 300;
+  g.ki_pitch = 200;
+  BodyMotion m;
+  m.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()));   // heading +y
+  const BodyWrench plain = virtual_model(g, m, m, 20.0, Vector3d(0, 0, -9.81));
+  const BodyWrench lifted = virtual_model(g, m, m, 20.0, Vector3d(0, 0, -9.81), Vector3d::Zero(), {0.02, 0.01, -0.03});
+  EXPECT_NEAR(lifted.force.z() - plain.force.z(), 500 * 0.02, 1e-9);
+  // Roll about the heading (world +y here) and pitch about its left (world -x).
+  EXPECT_TRUE((lifted.torque - plain.torque).isApprox(Vector3d(200 * 0.03, 300 * 0.01, 0), 1e-9))
+      << (lifted.torque - plain.torque).transpose();
+}
+
+TEST(VirtualModel, PostureErrorIsHeightRollAndPitchInTheHeadingFrame) {
+  BodyMotion desired, measured;
+  desired.position.z() = 0.42;
+  measured.position = Vector3d(1, 2, 0.40);
+  const double yaw = 0.7;
+  desired.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()));
+  // Measured: the same heading, pitched 0.05 rad nose down (about its own y).
+  measured.orientation = desired.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Vector3d::UnitY()));
+  const PostureError e = posture_error(desired, measured);
+  EXPECT_NEAR(e.height, 0.02, 1e-12);
+  EXPECT_NEAR(e.pitch, -0.05, 1e-9);
+  EXPECT_NEAR(e.roll, 0.0, 1e-9);
+}
+
+// With a cycle of 0 the average is the tick's error, so the sums below are exact.
+TEST(LoadIntegral, IntegratesOnlyWhileTwoFeetSupportAndStopsAtItsBound) {
+  VirtualModelGains g;
+  g.ki_vertical = 100;
+  g.ki_roll = 50;
+  g.ki_pitch = 0;   // off: its integral stays 0
+  const LoadIntegralLimits limits{20.0, 2.0, 3.0};
+  LoadIntegral li;
+  const PostureError e{0.05, -0.1, 0.2};
+  for (int k = 0; k < 10; ++k) li.update(e, 0.01, 0.0, 2, g, limits);
+  EXPECT_NEAR(li.integral().height, 0.005, 1e-12);
+  EXPECT_NEAR(li.integral().roll, -0.01, 1e-12);
+  EXPECT_EQ(li.integral().pitch, 0.0);
+  // In flight and on one foot it holds.
+  for (int feet : {0, 1}) li.update(e, 0.01, 0.0, feet, g, limits);
+  EXPECT_NEAR(li.integral().height, 0.005, 1e-12);
+  // A lasting error saturates at the bound: ki * integral = 20 N and -2 Nm.
+  for (int k = 0; k < 10000; ++k) li.update(e, 0.01, 0.0, 4, g, limits);
+  EXPECT_NEAR(g.ki_vertical * li.integral().height, 20.0, 1e-9);
+  EXPECT_NEAR(g.ki_roll * li.integral().roll, -2.0, 1e-9);
+  // And unwinds at once when the error turns.
+  li.update({-0.05, 0.1, 0.0}, 0.01, 0.0, 4, g, limits);
+  EXPECT_LT(g.ki_vertical * li.integral().height, 20.0);
+  li.reset();
+  EXPECT_EQ(li.integral().height, 0.0);
+  EXPECT_EQ(li.integral().roll, 0.0);
+  // A gain turned off drops what its axis had gathered.
+  for (int k = 0; k < 10; ++k) li.update(e, 0.01, 0.0, 4, g, limits);
+  g.ki_vertical = 0;
+  li.update(e, 0.01, 0.0, 4, g, limits);
+  EXPECT_EQ(li.integral().height, 0.0);
+}
+
+// A gait whose body runs a steady 4 cm low, with a stride's up and down on top, gathers
+// nothing inside a 5 cm band; 3 cm more of sag (a load) is integrated, at the rate of
+// what lies beyond the band once the cycle's average has settled.
+TEST(LoadIntegral, TheCycleAverageInsideTheBandIsLeftAlone) {
+  VirtualModelGains g;
+  g.ki_vertical = 600;
+  g.integral_band_m = 0.05;
+  const LoadIntegralLimits limits{1e3, 1e3, 1e3};
+  const double dt = 0.0025, cycle = 0.4;
+  auto run = [&](double sag, double seconds) {
+    LoadIntegral li;
+    for (int k = 0; k * dt < seconds; ++k) {
+      const double e = 0.04 + sag + 0.03 * std::sin(2 * M_PI * k * dt / cycle);   // desired minus measured
+      li.update({e, 0.0, 0.0}, dt, cycle, 2, g, limits);
+    }
+    return li.integral().height;
+  };
+  EXPECT_EQ(run(0.0, 10.0), 0.0);
+  const double loaded = run(0.03, 10.0);
+  // 2 cm beyond the band for most of the 10 s (the filter's 0.4 s and the stride's wave
+  // take a little).
+  EXPECT_NEAR(loaded, 0.02 * 10.0, 0.02);
+  EXPECT_GT(run(0.03, 10.0), run(0.03, 5.0));
+}
+
 TEST(PositionFilter, TracksARampAndTakesTheJitterOut) {
   const double dt = 0.0025;
   const Vector3d v(1.0, -0.2, 0.05);

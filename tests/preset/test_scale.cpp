@@ -59,6 +59,12 @@ TEST(ScaleToRobot, TheA1GetsLengthsTimesAndForcesOfItsSize) {
   EXPECT_NEAR(q.command.forward_end_mps, p.command.forward_end_mps * std::sqrt(s.length), 1e-12);
   EXPECT_NEAR(q.control.vmc.vertical.kp, p.control.vmc.vertical.kp * s.mass / s.length, 1e-9);
   EXPECT_NEAR(q.control.vmc.pitch.kd, p.control.vmc.pitch.kd * s.body_inertia[1] / s.time(), 1e-9);
+  // The load integral: its gains as kp over an integral time, its band a length.
+  ASSERT_GT(p.control.vmc.ki_vertical, 0.0);
+  EXPECT_NEAR(q.control.vmc.ki_vertical, p.control.vmc.ki_vertical * s.mass / (s.length * s.time()), 1e-9);
+  EXPECT_NEAR(q.control.vmc.ki_roll, p.control.vmc.ki_roll * s.body_inertia[0] / std::pow(s.time(), 3), 1e-9);
+  EXPECT_NEAR(q.control.vmc.integral_band_m, p.control.vmc.integral_band_m * s.length, 1e-12);
+  EXPECT_EQ(q.control.vmc.integral_band_rad, p.control.vmc.integral_band_rad);
   EXPECT_NEAR(q.simulation.sensor.contact_force_n, p.simulation.sensor.contact_force_n * s.mass, 1e-12);
   // The sensors are the robot's own: their noise does not scale.
   EXPECT_EQ(q.simulation.sensor.base_position_m, p.simulation.sensor.base_position_m);

@@ -188,6 +188,46 @@ TEST(Scenario, PayloadAddsMassOffCentre) {
   EXPECT_GT(heavy.base().inertia(2, 2), starleth().base().inertia(2, 2));
 }
 
+// The virtual model's integral action (control/load_integral.h) holds an unknown payload
+// up. One and a half times the suite's (4.5 kg, off the trunk's centre) sinks the walking
+// trot's hips 11-13 cm under its PD gains alone, and its knees reach their torque limit
+// (it falls after 8.7 s of the stress suite's 10). With ki = kp per axis (an integral time
+// of 1 s) and a 2 cm band, the hips come back to within the band (and a little) of their
+// planned height. In both engines.
+TEST(Scenario, TheLoadIntegralHoldsAnUnknownPayloadUp) {
+  rollout::Scenario heavy;
+  heavy.payload_kg = 4.5;
+  heavy.payload_offset_m = {0.10, 0.06, 0.08};
+  for (const auto engine : {sim::EngineKind::Bullet, sim::EngineKind::MuJoCo}) {
+    if (engine == sim::EngineKind::MuJoCo && !sim::mujoco_available()) continue;
+    rollout::Setup pd = walking_trot();   // shipped with the integral on: take it off
+    pd.simulation.engine = engine;
+    pd.control.vmc.ki_vertical = pd.control.vmc.ki_roll = pd.control.vmc.ki_pitch = 0.0;
+    rollout::Setup pid = pd;
+    auto& v = pid.control.vmc;
+    v.ki_vertical = v.vertical.kp;
+    v.ki_roll = v.roll.kp;
+    v.ki_pitch = v.pitch.kp;
+    v.integral_band_m = 0.02;
+    v.integral_band_rad = 0.05;
+    const auto sunk = rollout::run_scenario(starleth(), pd, heavy, 8.0).metrics;
+    const auto held = rollout::run_scenario(starleth(), pid, heavy, 8.0).metrics;
+    const std::string name(sim::engine_name(engine));
+    EXPECT_FALSE(held.fell) << name << ": " << held.fall_reason;
+    for (int pair = 0; pair < 2; ++pair) {
+      EXPECT_LT(sunk.hip_height_error_m[pair], -0.04) << name << " pair " << pair;
+      EXPECT_GT(held.hip_height_error_m[pair], -0.02 - 0.01) << name << " pair " << pair;
+      EXPECT_GT(held.hip_height_error_m[pair], sunk.hip_height_error_m[pair] + 0.03) << name << " pair " << pair;
+    }
+    // Unloaded, the walking trot's own height error (under 1 cm) stays inside the band: the
+    // roll-out is the PD's, to the last bit.
+    const auto free_pd = rollout::run_scenario(starleth(), pd, rollout::Scenario{}, 8.0).metrics;
+    const auto free_pid = rollout::run_scenario(starleth(), pid, rollout::Scenario{}, 8.0).metrics;
+    EXPECT_EQ(free_pid.forward_distance_m, free_pd.forward_distance_m) << name;
+    EXPECT_EQ(free_pid.hip_height_error_m, free_pd.hip_height_error_m) << name;
+  }
+}
+
 TEST(RobustSampling, CrossEngineRunsEverySecondRolloutInTheOtherEngineWithTheSameDraws) {
   optimize::ScenarioSampling s;
   s.rollouts = 6;

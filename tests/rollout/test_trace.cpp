@@ -148,3 +148,33 @@ TEST(Trace, RecordsTheBasePositionTheControllerActedOn) {
   EXPECT_GT(on.largest_gap, 0.001);
   EXPECT_LT(on.acted_change, 0.5 * on.est_change) << "the filter takes the jitter out";
 }
+
+// The load integral's columns: zeros while it is off; with it on, under a 4.5 kg payload
+// (44 N) the model lacks, a lift that has grown past 20 N after 6 s and never passed its
+// bound (half the robot's weight).
+TEST(Trace, RecordsWhatTheLoadIntegralAdds) {
+  const model::RobotModel robot = model::RobotModel::load_default();
+  rollout::Scenario heavy;
+  heavy.payload_kg = 4.5;
+  heavy.payload_offset_m = {0.10, 0.06, 0.08};
+  rollout::Setup setup = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "walking_trot.json").setup();
+  auto lift = [&](bool on) {
+    auto& v = setup.control.vmc;
+    v.ki_vertical = on ? v.vertical.kp : 0.0;
+    v.ki_roll = on ? v.roll.kp : 0.0;
+    v.ki_pitch = on ? v.pitch.kp : 0.0;
+    rollout::TraceRecorder trace;
+    rollout::run_scenario(robot, setup, heavy, 6.0, [&](const rollout::Simulation& s) { trace.record(s); });
+    const auto& c = trace.columns();
+    const auto col = std::find(c.begin(), c.end(), "load_integral_force_n") - c.begin();
+    EXPECT_NE(std::find(c.begin(), c.end(), "load_integral_pitch_nm"), c.end());
+    std::vector<double> out;
+    for (std::size_t r = 0; r < trace.rows(); ++r) out.push_back(trace.values()[r * c.size() + col]);
+    return out;
+  };
+  for (double f : lift(false)) ASSERT_EQ(f, 0.0);
+  const auto on = lift(true);
+  ASSERT_FALSE(on.empty());
+  EXPECT_GT(on.back(), 20.0);
+  EXPECT_LE(*std::max_element(on.begin(), on.end()), 0.5 * robot.total_mass() * 9.81 + 1e-9);
+}
