@@ -114,6 +114,40 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                            return name;
                          });
 
+// The load integral's margin (docs/results.md, session 24): every preset shipped with it
+// carries one and a half times its robot's payload (StarlETH 4.5 kg, the A1 2.25 kg, off
+// the trunk's centre) through the 10 s in both engines. Without the integral seven of
+// these fell in Bullet and three in MuJoCo.
+class PayloadMargin : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(PayloadMargin, CarriesOneAndAHalfTimesTheSuitesPayload) {
+  const auto [name, engine] = GetParam();
+  const bool a1 = std::string(name).starts_with("a1/");
+  // --only takes the severity-1 name; the report has the sized one.
+  const auto r = run_pronk(std::string("stress --json --severity 1.5 --only ") + (a1 ? "payload_1.5kg" : "payload_3kg") +
+                           " --engine " + engine + " --preset " + preset(name));
+  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["scenarios"].size(), 1u);
+  const auto& sc = j["scenarios"][0];
+  EXPECT_EQ(sc["name"], a1 ? "payload_2.25kg" : "payload_4.5kg");
+  EXPECT_TRUE(sc["survived"].get<bool>()) << name << " in " << engine << ": " << sc["fall_reason"];
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PayloadMargin,
+                         ::testing::Combine(::testing::Values("stand", "trot", "walking_trot", "static_walk", "pronk",
+                                                              "fast_trot", "fast_pronk", "pace", "running_trot",
+                                                              "flying_trot", "bound", "transverse_gallop", "auto",
+                                                              "a1/trot", "a1/bound"),
+                                            ::testing::Values("bullet", "mujoco")),
+                         [](const auto& info) {
+                           std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                           for (char& c : name)
+                             if (c == '/') c = '_';
+                           return name;
+                         });
+
 // One obstacle scenario at ten placements (the obstacle moves with --seconds,
 // docs/results.md): how many survived, and where and why the others fell. `engine` empty:
 // the preset's own. A run that fails leaves its stderr in `error`.
