@@ -83,6 +83,14 @@ TEST(CliStress, BadInputIsOneClearError) {
   EXPECT_NE(r.err.find("--threads: Value -5 not in range 0 to 1024"), std::string::npos) << r.err;
 }
 
+// "a1/trot" in MuJoCo -> "a1_trot_mujoco": a test name for a (preset, engine) parameter.
+std::string preset_engine_name(const ::testing::TestParamInfo<std::tuple<const char*, const char*>>& info) {
+  std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+  for (char& c : name)
+    if (c == '/') c = '_';
+  return name;
+}
+
 // The presets that pass the whole suite today, in each engine (issue 11: a gait must not
 // lean on Bullet); issue 10 tracks the rest (docs/results.md). a1/*: the Unitree A1's
 // gaits (their "robot" field picks the robot, and its disturbances). auto: the automatic
@@ -107,12 +115,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                                                               "transverse_gallop", "auto",
                                                               "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
-                         [](const auto& info) {
-                           std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
-                           for (char& c : name)
-                             if (c == '/') c = '_';
-                           return name;
-                         });
+                         preset_engine_name);
 
 // The load integral's margin (docs/results.md, session 24): every preset shipped with it
 // carries one and a half times its robot's payload (StarlETH 4.5 kg, the A1 2.25 kg, off
@@ -141,12 +144,32 @@ INSTANTIATE_TEST_SUITE_P(Shipped, PayloadMargin,
                                                               "flying_trot", "bound", "transverse_gallop", "auto",
                                                               "a1/trot", "a1/bound"),
                                             ::testing::Values("bullet", "mujoco")),
-                         [](const auto& info) {
-                           std::string name = std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
-                           for (char& c : name)
-                             if (c == '/') c = '_';
-                           return name;
-                         });
+                         preset_engine_name);
+
+// The stumble reflex's lift (docs/results.md, session 24): the presets whose lift was
+// raised to 8 cm (the A1's 5.7 cm) climb one and a half times the suite's unseen step
+// (7.5 cm, the A1's 6 cm) in both engines; the pronk had no reflex and climbed it at
+// none of ten placements.
+class StepMargin : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(StepMargin, ClimbsOneAndAHalfTimesTheSuitesStep) {
+  const auto [name, engine] = GetParam();
+  const bool a1 = std::string(name).starts_with("a1/");
+  const auto r = run_pronk(std::string("stress --json --severity 1.5 --only ") + (a1 ? "step_up_4cm" : "step_up_5cm") +
+                           " --engine " + engine + " --preset " + preset(name));
+  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["scenarios"].size(), 1u);
+  const auto& sc = j["scenarios"][0];
+  EXPECT_EQ(sc["name"], a1 ? "step_up_6cm" : "step_up_7.5cm");
+  EXPECT_TRUE(sc["survived"].get<bool>()) << name << " in " << engine << ": " << sc["fall_reason"];
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, StepMargin,
+                         ::testing::Combine(::testing::Values("pronk", "running_trot", "flying_trot", "a1/bound"),
+                                            ::testing::Values("bullet", "mujoco")),
+                         preset_engine_name);
 
 // One obstacle scenario at ten placements (the obstacle moves with --seconds,
 // docs/results.md): how many survived, and where and why the others fell. `engine` empty:
