@@ -13,6 +13,7 @@
 
 #include "run_command.h"
 
+using pronk::test::CommandResult;
 using pronk::test::run_pronk;
 
 namespace {
@@ -117,6 +118,28 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FullyRobustPreset,
                                             ::testing::Values("bullet", "mujoco")),
                          preset_engine_name);
 
+namespace {
+
+// One scenario of the suite at severity 1.5, picked by its severity-1 name: the report
+// must name it by its sized name and have it survived.
+void expect_survives_one_and_a_half(const CommandResult& r, const std::string& sized, const char* name,
+                                    const char* engine) {
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["scenarios"].size(), 1u);
+  const auto& sc = j["scenarios"][0];
+  EXPECT_EQ(sc["name"], sized);
+  EXPECT_TRUE(sc["survived"].get<bool>()) << name << " in " << engine << ": " << sc["fall_reason"];
+}
+
+CommandResult stress_one_and_a_half(const char* name, const char* engine, const std::string& only) {
+  return run_pronk("stress --json --severity 1.5 --only " + only + " --engine " + engine + " --preset " + preset(name));
+}
+
+bool is_a1(const char* name) { return std::string(name).starts_with("a1/"); }
+
+}  // namespace
+
 // The load integral's margin (docs/results.md, session 24): every preset shipped with it
 // carries one and a half times its robot's payload (StarlETH 4.5 kg, the A1 2.25 kg, off
 // the trunk's centre) through the 10 s in both engines. Without the integral seven of
@@ -125,17 +148,9 @@ class PayloadMargin : public ::testing::TestWithParam<std::tuple<const char*, co
 
 TEST_P(PayloadMargin, CarriesOneAndAHalfTimesTheSuitesPayload) {
   const auto [name, engine] = GetParam();
-  const bool a1 = std::string(name).starts_with("a1/");
-  // --only takes the severity-1 name; the report has the sized one.
-  const auto r = run_pronk(std::string("stress --json --severity 1.5 --only ") + (a1 ? "payload_1.5kg" : "payload_3kg") +
-                           " --engine " + engine + " --preset " + preset(name));
+  const auto r = stress_one_and_a_half(name, engine, is_a1(name) ? "payload_1.5kg" : "payload_3kg");
   if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["scenarios"].size(), 1u);
-  const auto& sc = j["scenarios"][0];
-  EXPECT_EQ(sc["name"], a1 ? "payload_2.25kg" : "payload_4.5kg");
-  EXPECT_TRUE(sc["survived"].get<bool>()) << name << " in " << engine << ": " << sc["fall_reason"];
+  expect_survives_one_and_a_half(r, is_a1(name) ? "payload_2.25kg" : "payload_4.5kg", name, engine);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PayloadMargin,
@@ -154,16 +169,9 @@ class StepMargin : public ::testing::TestWithParam<std::tuple<const char*, const
 
 TEST_P(StepMargin, ClimbsOneAndAHalfTimesTheSuitesStep) {
   const auto [name, engine] = GetParam();
-  const bool a1 = std::string(name).starts_with("a1/");
-  const auto r = run_pronk(std::string("stress --json --severity 1.5 --only ") + (a1 ? "step_up_4cm" : "step_up_5cm") +
-                           " --engine " + engine + " --preset " + preset(name));
+  const auto r = stress_one_and_a_half(name, engine, is_a1(name) ? "step_up_4cm" : "step_up_5cm");
   if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["scenarios"].size(), 1u);
-  const auto& sc = j["scenarios"][0];
-  EXPECT_EQ(sc["name"], a1 ? "step_up_6cm" : "step_up_7.5cm");
-  EXPECT_TRUE(sc["survived"].get<bool>()) << name << " in " << engine << ": " << sc["fall_reason"];
+  expect_survives_one_and_a_half(r, is_a1(name) ? "step_up_6cm" : "step_up_7.5cm", name, engine);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StepMargin,
