@@ -2,8 +2,9 @@
 // The integral of the body's posture error (height, roll, pitch) for the virtual model's
 // ki gains (control/virtual_model.h). A load the model does not know, such as a payload
 // off the trunk's centre, leaves the PD gains a steady error: 4.5 kg on StarlETH with
-// kp_vertical 600 sinks the walking trot's hips 8 cm, its knees bend until they reach the
-// 20 Nm clamp, and it falls (docs/results.md, session 24). The integral grows the wrench
+// kp_vertical 600 sinks the walking trot's body 8 cm in the first second and 16 cm by the
+// fifth, its knees bend until they reach the 20 Nm clamp, and it falls (docs/results.md,
+// session 24). The integral grows the wrench
 // that holds the load instead.
 //
 // What is integrated is the error averaged over a gait cycle (a first-order filter with
@@ -48,7 +49,6 @@ class LoadIntegral {
     return integral_;
   }
   const PostureError& integral() const { return integral_; }
-  const PostureError& mean_error() const { return mean_; }
 
  private:
   static void step(double& x, double mean, double band, double dt, bool integrate, double ki, double limit) {
