@@ -195,9 +195,10 @@ TEST(Scenario, PayloadAddsMassOffCentre) {
 // of 1 s) and a 2 cm band, the hips come back to within the band (and a little) of their
 // planned height. In both engines.
 TEST(Scenario, TheLoadIntegralHoldsAnUnknownPayloadUp) {
-  rollout::Scenario heavy;
-  heavy.payload_kg = 4.5;
-  heavy.payload_offset_m = {0.10, 0.06, 0.08};
+  rollout::Scenario heavy;   // the suite's payload at severity 1.5
+  heavy.payload_kg = 1.5 * starleth().figures().payload_kg;
+  heavy.payload_offset_m = starleth().figures().payload_offset_m;
+  ASSERT_DOUBLE_EQ(heavy.payload_kg, 4.5);
   for (const auto engine : {sim::EngineKind::Bullet, sim::EngineKind::MuJoCo}) {
     if (engine == sim::EngineKind::MuJoCo && !sim::mujoco_available()) continue;
     rollout::Setup pd = walking_trot();   // shipped with the integral on: take it off

@@ -154,9 +154,10 @@ TEST(Trace, RecordsTheBasePositionTheControllerActedOn) {
 // bound (half the robot's weight).
 TEST(Trace, RecordsWhatTheLoadIntegralAdds) {
   const model::RobotModel robot = model::RobotModel::load_default();
-  rollout::Scenario heavy;
-  heavy.payload_kg = 4.5;
-  heavy.payload_offset_m = {0.10, 0.06, 0.08};
+  rollout::Scenario heavy;   // the stress suite's payload at severity 1.5
+  heavy.payload_kg = 1.5 * robot.figures().payload_kg;
+  heavy.payload_offset_m = robot.figures().payload_offset_m;
+  ASSERT_DOUBLE_EQ(heavy.payload_kg, 4.5);
   rollout::Setup setup = preset::load(std::filesystem::path(PRONK_SOURCE_DIR) / "presets" / "walking_trot.json").setup();
   auto lift = [&](bool on) {
     auto& v = setup.control.vmc;
