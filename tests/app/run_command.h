@@ -37,4 +37,10 @@ inline CommandResult run_command(const std::string& command) {
 
 inline CommandResult run_pronk(const std::string& args) { return run_command(pronk_exe() + " " + args); }
 
+// A run that failed only because this build has no MuJoCo (--engine mujoco): the test
+// skips rather than fails.
+inline bool lacks_mujoco(const CommandResult& r) {
+  return r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos;
+}
+
 }  // namespace pronk::test

@@ -17,6 +17,7 @@
 #include "gait/transition.h"
 #include "run_command.h"
 
+using pronk::test::lacks_mujoco;
 using pronk::test::run_pronk;
 
 namespace {
@@ -88,7 +89,7 @@ static void expect_fast_within_limits(const char* name, double min_speed_mps, co
                                       const char* ramp_class = nullptr) {
   for (const char* engine : {"bullet", "mujoco"}) {
     const auto r = run_pronk(std::string("eval --json --engine ") + engine + " --preset " + preset(name));
-    if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+    if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     const std::string at = std::string(name) + " in " + engine;
@@ -148,7 +149,7 @@ TEST(CliEval, TheReportCountsTheSlipsTheEstimatorGated) {
 TEST(CliEval, TheFastPronksJointsStayNearTheirLimitUnderSensorNoise) {
   for (const char* engine : {"bullet", "mujoco"}) {
     const auto r = run_pronk(std::string("eval --json --noise --engine ") + engine + " --preset " + preset("fast_pronk"));
-    if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+    if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_FALSE(j["fell"].get<bool>()) << engine;
@@ -179,7 +180,7 @@ TEST(CliEval, TheTrotsAndTheBoundTurnInPlaceAndOnACircle) {
       const auto file = dir / (std::string(t.gait) + "_" + std::to_string(forward) + ".json");
       std::ofstream(file) << p.dump();
       const auto r = run_pronk("eval --json --engine " + std::string(t.engine) + " --preset " + file.string());
-      if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+      if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
       ASSERT_EQ(r.status, 0) << r.err;
       const auto j = nlohmann::json::parse(r.out);
       const std::string at = std::string(t.gait) + " (" + t.engine + ") at " + std::to_string(forward) + " m/s";
@@ -212,7 +213,7 @@ class EveryPresetInMujoco : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EveryPresetInMujoco, Runs20SecondsWithoutAFall) {
   const auto r = run_pronk(std::string("eval --json --engine mujoco --preset ") + preset(GetParam()));
-  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j.at("fell").get<bool>()) << GetParam() << ": " << j.at("fall_reason");

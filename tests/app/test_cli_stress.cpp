@@ -14,6 +14,7 @@
 #include "run_command.h"
 
 using pronk::test::CommandResult;
+using pronk::test::lacks_mujoco;
 using pronk::test::run_pronk;
 
 namespace {
@@ -101,7 +102,7 @@ class FullyRobustPreset : public ::testing::TestWithParam<std::tuple<const char*
 TEST_P(FullyRobustPreset, ScoresOneInTheStressSuite) {
   const auto [name, engine] = GetParam();
   const auto r = run_pronk(std::string("stress --json --engine ") + engine + " --preset " + preset(name));
-  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::string fell;
@@ -149,7 +150,7 @@ class PayloadMargin : public ::testing::TestWithParam<std::tuple<const char*, co
 TEST_P(PayloadMargin, CarriesOneAndAHalfTimesTheSuitesPayload) {
   const auto [name, engine] = GetParam();
   const auto r = stress_one_and_a_half(name, engine, is_a1(name) ? "payload_1.5kg" : "payload_3kg");
-  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
   expect_survives_one_and_a_half(r, is_a1(name) ? "payload_2.25kg" : "payload_4.5kg", name, engine);
 }
 
@@ -170,7 +171,7 @@ class StepMargin : public ::testing::TestWithParam<std::tuple<const char*, const
 TEST_P(StepMargin, ClimbsOneAndAHalfTimesTheSuitesStep) {
   const auto [name, engine] = GetParam();
   const auto r = stress_one_and_a_half(name, engine, is_a1(name) ? "step_up_4cm" : "step_up_5cm");
-  if (r.status != 0 && r.err.find("this build has no MuJoCo") != std::string::npos) GTEST_SKIP() << r.err;
+  if (lacks_mujoco(r)) GTEST_SKIP() << r.err;
   expect_survives_one_and_a_half(r, is_a1(name) ? "step_up_6cm" : "step_up_7.5cm", name, engine);
 }
 
